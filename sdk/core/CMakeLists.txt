@@ -1,0 +1,3 @@
+urbanmvs_add_library(core
+  SOURCES src/camera.cc src/image.cc src/log.cc src/maps.cc src/parallel.cc src/pose.cc src/progress.cc
+  PUBLIC_DEPS Eigen3::Eigen Threads::Threads)
