@@ -1,0 +1,15 @@
+#include "command.h"
+
+namespace urbanmvs::cli {
+
+// One declaration and one table row per command; each lives in <name>_command.cc.
+int RunInfo(int argc, char** argv);
+
+const std::vector<Command>& Commands() {
+  static const std::vector<Command> commands = {
+      {"info", "frames, intrinsics, baselines and LiDAR coverage of a dataset", RunInfo},
+  };
+  return commands;
+}
+
+}  // namespace urbanmvs::cli
