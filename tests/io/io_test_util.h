@@ -1,0 +1,41 @@
+// Helpers for the io tests: raw file bytes and "this call throws InputError naming this file and
+// problem".
+#pragma once
+
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "urbanmvs/core/error.h"
+
+namespace urbanmvs::io {
+
+inline std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+inline void WriteBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Expects `fn` to throw InputError whose message contains `path` and `problem`.
+inline void ExpectInputError(const std::function<void()>& fn, const std::string& path,
+                             const std::string& problem) {
+  try {
+    fn();
+    ADD_FAILURE() << "no InputError thrown (expected '" << problem << "' for " << path << ")";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path), std::string::npos)
+        << "message does not name the file: " << message;
+    EXPECT_NE(message.find(problem), std::string::npos)
+        << "message does not say '" << problem << "': " << message;
+  }
+}
+
+}  // namespace urbanmvs::io
