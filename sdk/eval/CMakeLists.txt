@@ -1,0 +1,15 @@
+# Evaluation: depth metrics (BASELINES.md protocol), LiDAR ground truth, seed/eval scan splits, previews and
+# reports. Sits on core and io; nothing below the CLI and the benchmarks depends on it.
+urbanmvs_add_library(eval
+  SOURCES
+    src/atomic_write.cc
+    src/depth_colormap.cc
+    src/depth_metrics.cc
+    src/depth_preview.cc
+    src/json.cc
+    src/lidar_ground_truth.cc
+    src/metrics_accumulator.cc
+    src/metrics_report.cc
+    src/scan_split.cc
+  PUBLIC_DEPS urbanmvs::core
+  PRIVATE_DEPS urbanmvs::io)
