@@ -1,4 +1,4 @@
 urbanmvs_add_test(eval_test
   SOURCES depth_metrics_test.cc metrics_accumulator_test.cc lidar_ground_truth_test.cc scan_split_test.cc
-          depth_colormap_test.cc
+          depth_colormap_test.cc metrics_report_test.cc
   DEPS urbanmvs::eval urbanmvs::io)
