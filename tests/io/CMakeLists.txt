@@ -1,2 +1,6 @@
+# Format readers/writers on made-up data (plus real files where present).
 urbanmvs_add_test(io_formats_test SOURCES image_io_test.cc
   DEPS urbanmvs::io PNG::PNG JPEG::JPEG)
+# KITTI readers, the pose conventions and datasets; real-data cases skip when the samples are absent.
+urbanmvs_add_test(io_kitti_test SOURCES kitti_odometry_test.cc
+  DEPS urbanmvs::io)

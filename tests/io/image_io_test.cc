@@ -162,32 +162,36 @@ std::string EncodeJpeg(const ImageU8& image, int quality) {
 TEST(ImageIo, JpegGreyAndRgb) {
   const std::string dir = TempDir("jpeg");
   for (int channels : {1, 3}) {
-    ImageU8 image(64, 40, channels);
-    for (int y = 0; y < 40; ++y) {
-      for (int x = 0; x < 64; ++x) {
-        for (int c = 0; c < channels; ++c)
-          image(x, y, c) = static_cast<uint8_t>(x * 2 + y + 30 * c);
+    const int w = 160, h = 96;
+    ImageU8 image(w, h, channels);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        for (int c = 0; c < channels; ++c) {
+          image(x, y, c) =
+              static_cast<uint8_t>(60 + 50 * std::sin(x * 0.05 + c) * std::cos(y * 0.07));
+        }
       }
     }
     const std::string path = dir + "/g" + std::to_string(channels) + ".jpg";
     const std::string bytes = EncodeJpeg(image, 95);
     WriteBytes(path, bytes);
     const ImageInfo info = ReadImageInfo(path);
-    EXPECT_EQ(info.width, 64);
-    EXPECT_EQ(info.height, 40);
+    EXPECT_EQ(info.width, w);
+    EXPECT_EQ(info.height, h);
     EXPECT_EQ(info.channels, channels);
     const ImageU8 back = ReadImage(path);
-    ASSERT_EQ(back.width(), 64);
-    ASSERT_EQ(back.height(), 40);
+    ASSERT_EQ(back.width(), w);
+    ASSERT_EQ(back.height(), h);
     ASSERT_EQ(back.channels(), channels);
     double max_error = 0;
     for (size_t i = 0; i < image.size(); ++i) {
       max_error = std::max(max_error, std::abs(double(back.data()[i]) - image.data()[i]));
     }
-    EXPECT_LT(max_error, 12) << channels << " channels";
-    // Truncated: libjpeg only warns and pads with grey; we refuse the file.
-    WriteBytes(dir + "/cut.jpg", bytes.substr(0, bytes.size() / 2));
-    ExpectInputError([&] { ReadImage(dir + "/cut.jpg"); }, dir + "/cut.jpg", "corrupt JPEG");
+    EXPECT_LT(max_error, 8) << channels << " channels";
+    // Truncated inside the image data: libjpeg only warns and pads with grey; we refuse the file.
+    WriteBytes(dir + "/cut.jpg", bytes.substr(0, bytes.size() * 4 / 5));
+    ExpectInputError([&] { ReadImage(dir + "/cut.jpg"); }, dir + "/cut.jpg",
+                     "corrupt JPEG: Premature end of JPEG file");
     // Corrupt header: the SOI marker followed by garbage.
     WriteBytes(dir + "/bad.jpg", std::string("\xFF\xD8\xFF\x01garbage garbage garbage", 24));
     ExpectInputError([&] { ReadImage(dir + "/bad.jpg"); }, dir + "/bad.jpg", "corrupt JPEG");

@@ -2,8 +2,10 @@
 // problem".
 #pragma once
 
+#include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <iterator>
 #include <string>
 
@@ -23,7 +25,8 @@ inline void WriteBytes(const std::string& path, const std::string& bytes) {
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-// Expects `fn` to throw InputError whose message contains `path` and `problem`.
+// Expects `fn` to throw InputError whose message contains `path` and `problem`
+// (URBANMVS_PRINT_ERRORS=1 prints each message, to review their wording).
 inline void ExpectInputError(const std::function<void()>& fn, const std::string& path,
                              const std::string& problem) {
   try {
@@ -31,6 +34,7 @@ inline void ExpectInputError(const std::function<void()>& fn, const std::string&
     ADD_FAILURE() << "no InputError thrown (expected '" << problem << "' for " << path << ")";
   } catch (const InputError& e) {
     const std::string message = e.what();
+    if (std::getenv("URBANMVS_PRINT_ERRORS")) std::cout << "  error: " << message << "\n";
     EXPECT_NE(message.find(path), std::string::npos)
         << "message does not name the file: " << message;
     EXPECT_NE(message.find(problem), std::string::npos)
