@@ -1,0 +1,5 @@
+# Synthetic street generator: analytic scene, ray-cast cameras and LiDAR, SLAM-like keypoints.
+urbanmvs_add_library(sim
+  SOURCES src/appearance.cc src/keypoints.cc src/lidar.cc src/render.cc src/scene.cc src/street_layout.cc
+          src/street_options.cc src/synthetic_street.cc src/texture.cc
+  PUBLIC_DEPS urbanmvs::core)

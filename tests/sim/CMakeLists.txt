@@ -1,0 +1,3 @@
+urbanmvs_add_test(sim_test
+  SOURCES options_test.cc
+  DEPS urbanmvs::sim)
