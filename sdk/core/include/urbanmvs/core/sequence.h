@@ -26,3 +26,40 @@ struct Sequence {
 };
 
 }  // namespace urbanmvs
+
+namespace urbanmvs {
+
+// Random access to the frames of a sequence, so that long recordings can be streamed: stages that keep a
+// sliding window of frames call Load() when a frame enters the window and drop it when it leaves.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual int size() const = 0;
+  // Camera and pose of frame i without its image (cheap; used to plan source views).
+  virtual Frame Info(int i) const = 0;
+  // The whole frame, image (and mask) included. Throws InputError if the frame cannot be read.
+  virtual Frame Load(int i) const = 0;
+};
+
+// A FrameSource over frames already in memory (does not copy the sequence; it must outlive the source).
+class SequenceFrameSource : public FrameSource {
+ public:
+  explicit SequenceFrameSource(const Sequence& sequence) : sequence_(sequence) {}
+  int size() const override { return sequence_.size(); }
+  Frame Info(int i) const override {
+    const Frame& f = sequence_.frames[i];
+    Frame info;
+    info.index = f.index;
+    info.name = f.name;
+    info.timestamp = f.timestamp;
+    info.camera = f.camera;
+    info.T_world_camera = f.T_world_camera;
+    return info;
+  }
+  Frame Load(int i) const override { return sequence_.frames[i]; }
+
+ private:
+  const Sequence& sequence_;
+};
+
+}  // namespace urbanmvs

@@ -1,0 +1,11 @@
+# PatchMatch MVS: the shared per-pixel math (src/impl, __host__ __device__), the CPU backend (src/cpu), the
+# CUDA backend (src/cuda, built when CUDA is found), and the backend-independent schedule.
+set(mvs_sources
+  src/frame_view_builder.cc src/patch_match.cc src/patch_match_options.cc src/planar_prior.cc
+  src/schedule.cc src/source_views.cc src/cpu/cpu_backend.cc)
+if(URBANMVS_HAVE_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cuda/cuda_backend.cu)
+  list(APPEND mvs_sources src/cuda/cuda_backend.cu)
+else()
+  list(APPEND mvs_sources src/cuda_unavailable.cc)
+endif()
+urbanmvs_add_library(mvs SOURCES ${mvs_sources} PUBLIC_DEPS urbanmvs::core PRIVATE_DEPS urbanmvs::gpu)

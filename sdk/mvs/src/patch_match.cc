@@ -1,0 +1,378 @@
+#include "urbanmvs/mvs/patch_match.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "backend.h"
+#include "frame_view_builder.h"
+#include "planar_prior.h"
+#include "schedule.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/core/timer.h"
+#include "urbanmvs/mvs/source_views.h"
+
+namespace urbanmvs::mvs {
+namespace {
+
+using internal::LevelTask;
+using internal::Stage;
+
+constexpr float kDegToRad = 3.14159265358979f / 180.f;
+
+hd::Rigid ToRigid(const Pose& T) {
+  hd::Rigid r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.R.m[3 * i + j] = static_cast<float>(T.linear()(i, j));
+  }
+  r.t = {static_cast<float>(T.translation().x()), static_cast<float>(T.translation().y()),
+         static_cast<float>(T.translation().z())};
+  return r;
+}
+
+ImageU8 BinaryMask(const ImageU8& mask) {
+  ImageU8 out(mask.width(), mask.height(), 1);
+  for (size_t i = 0; i < out.size(); ++i) out.data()[i] = mask.data()[i] != 0;
+  return out;
+}
+
+// A coarse pixel is valid only if all four finer pixels are.
+ImageU8 DownsampleMask(const ImageU8& mask) {
+  ImageU8 out(mask.width() / 2, mask.height() / 2, 1);
+  for (int y = 0; y < out.height(); ++y) {
+    for (int x = 0; x < out.width(); ++x) {
+      out(x, y) = mask(2 * x, 2 * y) && mask(2 * x + 1, 2 * y) && mask(2 * x, 2 * y + 1) &&
+                  mask(2 * x + 1, 2 * y + 1);
+    }
+  }
+  return out;
+}
+
+// Seeds at a coarser level: per block of 2^level pixels, the seeded pixel nearest the block's centre.
+void SeedsAtLevel(const SeedMap& seeds, int level, int width, int height, std::vector<float>* depth,
+                  std::vector<float>* normal) {
+  depth->assign(static_cast<size_t>(width) * height, 0.f);
+  normal->assign(static_cast<size_t>(width) * height * 3, 0.f);
+  const int f = 1 << level;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      float best = 1e30f;
+      int bx = -1, by = -1;
+      const float cx = x * f + 0.5f * (f - 1), cy = y * f + 0.5f * (f - 1);
+      for (int v = y * f; v < (y + 1) * f && v < seeds.depth.height(); ++v) {
+        for (int u = x * f; u < (x + 1) * f && u < seeds.depth.width(); ++u) {
+          if (!seeds.valid(u, v) || !(seeds.depth(u, v) > 0.f)) continue;
+          const float d2 = (u - cx) * (u - cx) + (v - cy) * (v - cy);
+          if (d2 < best) {
+            best = d2;
+            bx = u;
+            by = v;
+          }
+        }
+      }
+      if (bx < 0) continue;
+      const size_t i = static_cast<size_t>(y) * width + x;
+      (*depth)[i] = seeds.depth(bx, by);
+      for (int c = 0; c < 3; ++c) (*normal)[3 * i + c] = seeds.normal(bx, by, c);
+    }
+  }
+}
+
+}  // namespace
+
+struct PatchMatch::Impl {
+  PatchMatchOptions options;
+  std::unique_ptr<internal::Backend> backend;
+  LevelRefiner* refiner = nullptr;
+  PatchMatchStats stats;
+  std::mutex stats_mutex;
+
+  // Per-run state.
+  const FrameSource* source = nullptr;
+  std::vector<Frame> info;                 // cameras and poses of all frames
+  std::vector<std::vector<PinholeCamera>> cameras;  // per frame, per level
+  internal::StagePlan plan;
+  std::map<int, SeedMap> seeds;            // frames loaded but not yet initialized
+  std::map<int, DepthNormalMaps> results;  // finished, waiting to be retired
+  std::mutex state_mutex;
+
+  void AddTime(double PatchMatchStats::*field, double seconds) {
+    std::lock_guard<std::mutex> lock(stats_mutex);
+    stats.*field += seconds;
+  }
+
+  LevelTask MakeTask(int frame, int level, int worker) const {
+    LevelTask t;
+    t.frame = frame;
+    t.level = level;
+    t.worker = worker;
+    t.K = internal::ToIntrinsics(cameras[frame][level]);
+    const Pose T_ref_world = info[frame].T_world_camera.inverse();
+    for (int s : plan.sources[frame]) {
+      internal::SourceLink link;
+      link.frame = s;
+      link.K = internal::ToIntrinsics(cameras[s][level]);
+      link.T_src_ref = ToRigid(info[s].T_world_camera.inverse() * info[frame].T_world_camera);
+      t.sources.push_back(link);
+    }
+    (void)T_ref_world;
+    t.min_depth = static_cast<float>(options.min_depth);
+    t.max_depth = static_cast<float>(options.max_depth);
+    t.cost.sigma_spatial = options.sigma_spatial;
+    t.cost.sigma_color = options.sigma_color;
+    t.cost.good_threshold = options.good_threshold;
+    t.cost.bad_threshold = options.bad_threshold;
+    t.cost.num_view_samples = options.num_view_samples;
+    const uint64_t seed = options.random_seed;
+    t.key0 = static_cast<uint32_t>(seed) ^ (static_cast<uint32_t>(seed >> 32) * 0x9E3779B9u);
+    t.key1 = static_cast<uint32_t>(frame) * 8u + static_cast<uint32_t>(level);
+    return t;
+  }
+
+  impl::PassParams BasePass() const {
+    impl::PassParams p;
+    p.perturbation = options.perturbation;
+    p.sigma_depth = static_cast<float>((options.max_depth - options.min_depth) / 64.0);
+    p.sigma_angle = options.prior_sigma_angle_deg * kDegToRad;
+    p.lambda_rep = options.lambda_rep;
+    p.tau = options.tau;
+    p.lambda_cons = options.lambda_cons;
+    return p;
+  }
+
+  void BuildPlan() {
+    plan = internal::StagePlan();
+    plan.stages.push_back({Stage::kLoad, 0, 0, false, false});
+    for (int level = options.num_scales - 1; level >= 0; --level) {
+      plan.stages.push_back({Stage::kPhotometric, level, 0, options.num_geom_iterations == 0, false});
+      for (int g = 1; g <= options.num_geom_iterations; ++g) {
+        plan.stages.push_back({Stage::kGeometric, level, g, g == options.num_geom_iterations, false});
+      }
+    }
+    for (size_t i = 0; i + 1 < plan.stages.size(); ++i) {
+      plan.stages[i].publish = plan.stages[i + 1].kind == Stage::kGeometric;
+    }
+    std::vector<Pose> poses;
+    for (const Frame& f : info) poses.push_back(f.T_world_camera);
+    const auto selection = SelectSourceViews(poses, options);
+    const int n = static_cast<int>(info.size());
+    plan.sources.assign(n, {});
+    plan.skipped.assign(n, false);
+    for (int i = 0; i < n; ++i) {
+      plan.sources[i] = selection[i].sources;
+      if (!selection[i].skipped_stopped.empty()) {
+        std::string skipped;
+        for (int j : selection[i].skipped_stopped) skipped += " " + std::to_string(info[j].index);
+        LogWarning(StrCat("frame ", info[i].index, ": skipped source frame(s)", skipped,
+                          ": baseline below ", options.min_baseline, " m (vehicle stopped?)"));
+      }
+      if (plan.sources[i].empty()) {
+        plan.skipped[i] = true;
+        LogWarning(StrCat("frame ", info[i].index, ": no source view with a usable baseline; not reconstructed"));
+      }
+    }
+  }
+
+  void RunStage(int frame, int stage_index, int worker, const SeedFunction& seed_fn) {
+    const Stage& stage = plan.stages[stage_index];
+    if (stage.kind == Stage::kLoad) {
+      Timer timer;
+      Load(frame, seed_fn);
+      AddTime(&PatchMatchStats::load, timer.Seconds());
+      return;
+    }
+    const LevelTask task = MakeTask(frame, stage.level, worker);
+    const int coarsest = options.num_scales - 1;
+    impl::PassParams pass = BasePass();
+    if (stage.kind == Stage::kPhotometric) {
+      Timer timer;
+      if (stage.level == coarsest) {
+        std::vector<float> depth, normal;
+        {
+          std::lock_guard<std::mutex> lock(state_mutex);
+          const auto it = seeds.find(frame);
+          if (it != seeds.end() && !it->second.empty()) {
+            SeedsAtLevel(it->second, stage.level, task.K.width, task.K.height, &depth, &normal);
+          }
+          if (it != seeds.end()) seeds.erase(it);
+        }
+        impl::SeedView sv;
+        sv.depth = depth.empty() ? nullptr : depth.data();
+        sv.normal = normal.empty() ? nullptr : normal.data();
+        sv.depth_sigma = options.seed_depth_noise;
+        sv.angle_sigma = options.seed_normal_noise_deg * kDegToRad;
+        backend->Initialize(task, sv, 1);
+      } else {
+        impl::UpsampleParams up;
+        up.Kc = internal::ToIntrinsics(cameras[frame][stage.level + 1]);
+        up.sigma_spatial = options.upsample_sigma_spatial;
+        up.sigma_range = options.upsample_sigma_range;
+        up.radius = options.upsample_radius;
+        backend->Upsample(task, up);
+      }
+      backend->Synchronize(task);
+      AddTime(&PatchMatchStats::initialize, timer.Seconds());
+
+      timer.Restart();
+      pass.iteration = 0;
+      backend->Iterate(task, pass, options.num_photo_iterations, -1);
+      if (stage.level != coarsest) backend->RestoreDetails(task, options.detail_margin);
+      backend->Synchronize(task);
+      AddTime(&PatchMatchStats::photometric, timer.Seconds());
+
+      if (options.num_planar_iterations > 0) {
+        timer.Restart();
+        const auto support = backend->SupportPoints(task, options.support_cell_size,
+                                                    options.support_cost_threshold);
+        const auto priors =
+            internal::RasterizePlanarPriors(support, task.K, task.min_depth, task.max_depth);
+        backend->SetPriors(task, priors, options.support_cost_threshold);
+        pass.iteration = options.num_photo_iterations;
+        pass.planar = true;
+        backend->Iterate(task, pass, options.num_planar_iterations, -1);
+        backend->ClearPriors(task);
+        backend->Synchronize(task);
+        AddTime(&PatchMatchStats::planar, timer.Seconds());
+      }
+    } else {
+      Timer timer;
+      pass.iteration = options.num_photo_iterations + options.num_planar_iterations +
+                       stage.geom_index - 1;
+      pass.geometric = true;
+      pass.consistency = options.depth_normal_consistency;
+      backend->Iterate(task, pass, 1, stage_index - 1);
+      backend->Synchronize(task);
+      AddTime(&PatchMatchStats::geometric, timer.Seconds());
+    }
+
+    if (stage.ends_level && options.refine && refiner != nullptr) {
+      Timer timer;
+      backend->Refine(task, *refiner);
+      backend->Synchronize(task);
+      AddTime(&PatchMatchStats::refine, timer.Seconds());
+    }
+    if (stage.publish) {
+      backend->Publish(task, stage_index);
+      backend->Synchronize(task);
+    }
+    if (stage_index + 1 == static_cast<int>(plan.stages.size())) {
+      Timer timer;
+      DepthNormalMaps maps = backend->Download(task);
+      std::lock_guard<std::mutex> lock(state_mutex);
+      results[frame] = std::move(maps);
+      AddTime(&PatchMatchStats::output, timer.Seconds());
+    }
+  }
+
+  void Load(int frame, const SeedFunction& seed_fn) {
+    Frame f = source->Load(frame);
+    if (f.image.empty()) throw InputError(f.name, "frame has no image");
+    if (f.image.width() != f.camera.width || f.image.height() != f.camera.height) {
+      throw InputError(f.name, StrCat("image is ", f.image.width(), "x", f.image.height(),
+                                      " but the camera is ", f.camera.width, "x", f.camera.height));
+    }
+    std::vector<ImageU8> pyramid{ToGrey(f.image)};
+    std::vector<ImageU8> masks;
+    if (f.HasMask()) {
+      if (!f.mask.SameShape(f.image)) throw InputError(f.name, "mask size differs from the image size");
+      masks.push_back(BinaryMask(f.mask));
+    }
+    for (int l = 1; l < options.num_scales; ++l) {
+      pyramid.push_back(Downsample2x(pyramid.back()));
+      if (!masks.empty()) masks.push_back(DownsampleMask(masks.back()));
+    }
+    SeedMap s;
+    if (seed_fn) s = seed_fn(frame, f);
+    if (!s.empty() && !s.depth.SameShape(f.image)) {
+      throw std::invalid_argument(StrCat("frame ", f.index, ": seed map is ", s.depth.width(), "x",
+                                         s.depth.height(), ", image is ", f.image.width(), "x",
+                                         f.image.height()));
+    }
+    {
+      std::lock_guard<std::mutex> lock(state_mutex);
+      seeds[frame] = std::move(s);
+    }
+    backend->AddFrame(frame, std::move(pyramid), std::move(masks));
+  }
+};
+
+PatchMatch::PatchMatch(const PatchMatchOptions& options) : impl_(std::make_unique<Impl>()) {
+  std::string error;
+  if (!options.Check(&error)) throw std::invalid_argument("PatchMatchOptions: " + error);
+  impl_->options = options;
+  impl_->backend = options.backend == Backend::kCuda ? internal::CreateCudaBackend(options)
+                                                     : internal::CreateCpuBackend(options);
+}
+
+PatchMatch::~PatchMatch() = default;
+
+void PatchMatch::SetRefiner(LevelRefiner* refiner) { impl_->refiner = refiner; }
+const PatchMatchStats& PatchMatch::stats() const { return impl_->stats; }
+const PatchMatchOptions& PatchMatch::options() const { return impl_->options; }
+
+void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
+                     const SeedFunction& seed_fn) {
+  Impl& m = *impl_;
+  Timer total;
+  m.stats = PatchMatchStats();
+  m.source = &frames;
+  m.info.clear();
+  m.cameras.clear();
+  m.seeds.clear();
+  m.results.clear();
+  const int n = frames.size();
+  const int min_size = 16 << (m.options.num_scales - 1);
+  for (int i = 0; i < n; ++i) {
+    Frame f = frames.Info(i);
+    std::string error;
+    if (!f.camera.Check(&error)) throw InputError(f.name, "bad camera: " + error);
+    if (!IsValidPose(f.T_world_camera, 1e-4)) throw InputError(f.name, "pose is not a valid rigid transform");
+    if (f.camera.width < min_size || f.camera.height < min_size) {
+      throw InputError(f.name, StrCat("image ", f.camera.width, "x", f.camera.height,
+                                      " is too small for ", m.options.num_scales, " scales"));
+    }
+    std::vector<PinholeCamera> levels{f.camera};
+    for (int l = 1; l < m.options.num_scales; ++l) levels.push_back(levels.back().Downsampled());
+    m.cameras.push_back(levels);
+    m.info.push_back(std::move(f));
+  }
+  m.BuildPlan();
+
+  const int workers = m.options.backend == Backend::kCuda ? m.options.gpu_streams : 1;
+  internal::StageScheduler::Callbacks cb;
+  cb.run = [&](int frame, int stage, int worker) { m.RunStage(frame, stage, worker, seed_fn); };
+  cb.unpublish = [&](int frame, int stage) { m.backend->Unpublish(frame, stage); };
+  cb.retire = [&](int frame) {
+    DepthNormalMaps maps;
+    {
+      std::lock_guard<std::mutex> lock(m.state_mutex);
+      const auto it = m.results.find(frame);
+      if (it != m.results.end()) {
+        maps = std::move(it->second);
+        m.results.erase(it);
+      }
+    }
+    m.backend->RemoveFrame(frame);
+    if (m.plan.skipped[frame]) {
+      ++m.stats.skipped_frames;
+    } else {
+      ++m.stats.frames;
+    }
+    if (on_result) on_result(frame, std::move(maps));
+  };
+  internal::StageScheduler scheduler(m.plan, workers, cb);
+  scheduler.Run();
+  m.stats.total = total.Seconds();
+}
+
+std::vector<DepthNormalMaps> PatchMatch::Run(const Sequence& sequence, const SeedFunction& seeds) {
+  std::vector<DepthNormalMaps> out(sequence.frames.size());
+  SequenceFrameSource source(sequence);
+  Run(source, [&](int frame, DepthNormalMaps&& maps) { out[frame] = std::move(maps); }, seeds);
+  return out;
+}
+
+}  // namespace urbanmvs::mvs
