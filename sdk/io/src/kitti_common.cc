@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 
 #include "file_util.h"
 #include "urbanmvs/core/error.h"
@@ -52,7 +53,7 @@ std::vector<NumberedFile> ListNumberedFiles(const std::string& dir,
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const fs::path& p = entry.path();
     const std::string stem = p.stem().string();
-    if (stem.empty() || stem.size() > 9 ||
+    if (stem.empty() || stem.size() > 10 ||
         !std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; })) {
       continue;
     }
@@ -60,7 +61,9 @@ std::vector<NumberedFile> ListNumberedFiles(const std::string& dir,
         extensions.end()) {
       continue;
     }
-    files.push_back({std::stoi(stem), p.filename().string()});
+    const long long number = std::stoll(stem);
+    if (number > std::numeric_limits<int>::max()) continue;
+    files.push_back({static_cast<int>(number), p.filename().string()});
   }
   if (ec) throw InputError(dir, "cannot list the folder: " + ec.message());
   std::sort(files.begin(), files.end(),
