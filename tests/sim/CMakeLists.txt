@@ -1,3 +1,3 @@
 urbanmvs_add_test(sim_test
-  SOURCES options_test.cc
+  SOURCES street_fixture.cc options_test.cc photometric_test.cc
   DEPS urbanmvs::sim)

@@ -19,8 +19,8 @@ inline float Luma(const Eigen::Vector3f& rgb) {
   return 0.299f * rgb.x() + 0.587f * rgb.y() + 0.114f * rgb.z();
 }
 
-// Metres of surface covered by one sample: the sample's angular size times the distance, stretched by the
-// incidence angle (geometric mean of the two axes of the footprint ellipse; the cap keeps grazing views from
+// Metres of surface covered by a footprint of `angular_size` radians: the distance times the angle, stretched
+// by the incidence angle (geometric mean of the two axes of the footprint ellipse; the cap keeps grazing views from
 // blurring away all texture).
 inline double Footprint(const SurfaceHit& hit, const Eigen::Vector3d& direction, double angular_size) {
   const double cos_incidence = std::max(0.05, std::abs(hit.normal.dot(direction)));
@@ -33,6 +33,8 @@ bool RenderOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GE(supersampling, 1);
   URBANMVS_CHECK_OPTION_LE(supersampling, 8);
   URBANMVS_CHECK_OPTION(noise_sigma >= 0 && noise_sigma <= 100, noise_sigma, "must be in [0, 100]");
+  URBANMVS_CHECK_OPTION(texture_filter_width >= 0.25 && texture_filter_width <= 8, texture_filter_width,
+                        "must be in [0.25, 8]");
   return true;
 }
 
@@ -87,7 +89,7 @@ RenderedView RenderView(const Scene& scene, const PinholeCamera& camera, const P
               const Eigen::Vector3d d = ray_of(x + offsets[i], y + offsets[j], &length);
               const bool found = scene.Intersect(C, d, kInfinity, &hit);
               if (found) {
-                const double angular_size = 1.0 / (focal * length * ss);
+                const double angular_size = options.texture_filter_width / (focal * length);
                 sum += scene.Radiance(hit, Footprint(hit, d, angular_size));
               } else {
                 sum += scene.SkyRadiance(d);

@@ -9,6 +9,8 @@ namespace urbanmvs::sim {
 namespace {
 
 constexpr double kMinT = 1e-9;  // metres: hits closer than this to the origin are the origin's own surface
+constexpr double kFar = 1e7;    // metres: "infinitely" far, but finite for the slab bounds
+constexpr double kMargin = 1e-6;  // metres added to the ray's extent in a slab (rounding)
 
 }  // namespace
 
@@ -41,15 +43,21 @@ Scene::Scene(StreetLayout layout) : layout_(std::move(layout)) {
   std::vector<Extent> extents;
   for (int i = 0; i < static_cast<int>(layout_.buildings.size()); ++i) {
     const Building& b = layout_.buildings[i];
-    extents.push_back({{ObjectType::kBuilding, i}, b.min.z(), b.max.z()});
+    extents.push_back(
+        {{ObjectType::kBuilding, i, b.min.x(), b.max.x(), b.min.y(), b.max.y()}, b.min.z(), b.max.z()});
   }
   for (int i = 0; i < static_cast<int>(layout_.poles.size()); ++i) {
     const Pole& p = layout_.poles[i];
-    extents.push_back({{ObjectType::kPole, i}, p.z - p.radius, p.z + p.radius});
+    extents.push_back({{ObjectType::kPole, i, p.x - p.radius, p.x + p.radius, p.top_y, layout_.road_y},
+                       p.z - p.radius,
+                       p.z + p.radius});
   }
   for (int i = 0; i < static_cast<int>(layout_.signs.size()); ++i) {
     const Sign& s = layout_.signs[i];
-    extents.push_back({{ObjectType::kSign, i}, s.center.z(), s.center.z()});
+    extents.push_back({{ObjectType::kSign, i, s.center.x() - s.half_width, s.center.x() + s.half_width,
+                        s.center.y() - s.half_height, s.center.y() + s.half_height},
+                       s.center.z(),
+                       s.center.z()});
   }
   if (extents.empty()) return;
   double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
@@ -100,6 +108,7 @@ bool Scene::Intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
   const int num_bins = static_cast<int>(bins_.size());
   const double z_end = bin_z0_ + num_bins * bin_size_;
   int bin, step;
+  double t_bin_enter = 0;  // where the ray enters the current slab
   if (std::abs(d.z()) < 1e-12) {
     // Parallel to the slabs: only the slab of the origin.
     if (o.z() < bin_z0_ || o.z() >= z_end) return found;
@@ -112,20 +121,32 @@ bool Scene::Intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
     const double z = o.z() + t_enter * d.z();
     bin = std::clamp(static_cast<int>(std::floor((z - bin_z0_) / bin_size_)), 0, num_bins - 1);
     step = d.z() > 0 ? 1 : -1;
+    t_bin_enter = t_enter;
   }
   SurfaceHit candidate;
   for (;;) {
+    double t_exit = kFar;
+    if (step != 0) {
+      const double boundary = bin_z0_ + (bin + (step > 0 ? 1 : 0)) * bin_size_;
+      t_exit = (boundary - o.z()) * inv.z();
+    }
+    // The ray's x and y extent inside this slab (up to the best hit so far): objects outside it are skipped
+    // without an intersection test (most rays pass far from most objects).
+    const double t0 = t_bin_enter, t1 = std::min({t_exit, best, kFar});
+    const double xa = o.x() + t0 * d.x(), xb = o.x() + t1 * d.x();
+    const double ya = o.y() + t0 * d.y(), yb = o.y() + t1 * d.y();
+    const double x_lo = std::min(xa, xb) - kMargin, x_hi = std::max(xa, xb) + kMargin;
+    const double y_lo = std::min(ya, yb) - kMargin, y_hi = std::max(ya, yb) + kMargin;
     for (const ObjectRef& ref : bins_[bin]) {
+      if (ref.x1 < x_lo || ref.x0 > x_hi || ref.y1 < y_lo || ref.y0 > y_hi) continue;
       if (IntersectObject(ref, o, d, inv, best, &candidate)) {
         best = candidate.t;
         *hit = candidate;
         found = true;
       }
     }
-    if (step == 0) break;
-    const double boundary = bin_z0_ + (bin + (step > 0 ? 1 : 0)) * bin_size_;
-    const double t_exit = (boundary - o.z()) * inv.z();
-    if (best <= t_exit) break;
+    if (step == 0 || best <= t_exit) break;
+    t_bin_enter = t_exit;
     bin += step;
     if (bin < 0 || bin >= num_bins) break;
   }

@@ -102,7 +102,7 @@ StreetLayout MakeStreetLayout(const SyntheticStreetOptions& options) {
   {
     // The cross street's facade closing the view.
     Building end;
-    const double height = rng.Uniform(12.0, 20.0);
+    const double height = rng.Uniform(6.0, 10.0);  // low enough to leave sky above it
     end.min = Eigen::Vector3d(-60.0, layout.road_y - height, z_end);
     end.max = Eigen::Vector3d(60.0, layout.road_y, z_end + kEndWallThickness);
     end.front_axis = 2;

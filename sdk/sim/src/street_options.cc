@@ -17,6 +17,8 @@ bool SyntheticStreetOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION(reference_cy >= 0 && reference_cy < 375, reference_cy, "must be in [0, 375)");
   URBANMVS_CHECK_OPTION_GE(supersampling, 1);
   URBANMVS_CHECK_OPTION_LE(supersampling, 8);
+  URBANMVS_CHECK_OPTION(texture_filter_width >= 0.25 && texture_filter_width <= 8, texture_filter_width,
+                        "must be in [0.25, 8]");
   URBANMVS_CHECK_OPTION(image_noise_sigma >= 0 && image_noise_sigma <= 100, image_noise_sigma,
                         "must be in [0, 100]");
 

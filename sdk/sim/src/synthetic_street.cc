@@ -66,6 +66,7 @@ Pose StreetCameraFromLidar(const SyntheticStreetOptions& options) {
 RenderOptions StreetRenderOptions(const SyntheticStreetOptions& options, int frame, int camera) {
   RenderOptions render;
   render.supersampling = options.supersampling;
+  render.texture_filter_width = options.texture_filter_width;
   render.noise_sigma = options.image_noise_sigma;
   render.color = options.color;
   render.noise_seed = internal::Hash(options.seed, 0x1a9e, static_cast<uint64_t>(camera), frame);

@@ -8,27 +8,40 @@
 namespace urbanmvs::sim::internal {
 namespace {
 
-inline double LatticeValue(int64_t ix, int64_t iy, uint64_t seed) {
-  const uint64_t h = Hash(seed, static_cast<uint64_t>(ix), static_cast<uint64_t>(iy));
-  return 2.0 * ToUnit(h) - 1.0;
+// A cheap 32-bit integer hash of a lattice point (the innermost loop of every texture): multiply-xorshift
+// rounds, good enough for noise and the same on every platform.
+inline double LatticeValue(int64_t ix, int64_t iy, uint32_t seed) {
+  uint32_t h = seed ^ (static_cast<uint32_t>(ix) * 0x27d4eb2dU);
+  h ^= static_cast<uint32_t>(iy) * 0x165667b1U;
+  h = (h ^ (h >> 15)) * 0x2c1b3c6dU;
+  h = (h ^ (h >> 12)) * 0x297a2d39U;
+  h ^= h >> 15;
+  return static_cast<double>(h) * (2.0 / 4294967296.0) - 1.0;
+}
+
+// floor() without a libm call (x86-64 without SSE4.1 has no rounding instruction); |x| < 2^62.
+inline double FastFloor(double x) {
+  const double t = static_cast<double>(static_cast<int64_t>(x));
+  return t > x ? t - 1.0 : t;
 }
 
 inline double Quintic(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
 
 // Antiderivative of the pulse train: the covered length in [0, x].
 inline double PulseIntegral(double x, double period, double width) {
-  const double k = std::floor(x / period);
+  const double k = FastFloor(x / period);
   return k * width + std::min(x - k * period, width);
 }
 
 }  // namespace
 
 double ValueNoise(double x, double y, uint64_t seed) {
-  const double fx = std::floor(x), fy = std::floor(y);
+  const double fx = FastFloor(x), fy = FastFloor(y);
   const int64_t ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy);
   const double tx = Quintic(x - fx), ty = Quintic(y - fy);
-  const double v00 = LatticeValue(ix, iy, seed), v10 = LatticeValue(ix + 1, iy, seed);
-  const double v01 = LatticeValue(ix, iy + 1, seed), v11 = LatticeValue(ix + 1, iy + 1, seed);
+  const uint32_t s = static_cast<uint32_t>(Mix64(seed));
+  const double v00 = LatticeValue(ix, iy, s), v10 = LatticeValue(ix + 1, iy, s);
+  const double v01 = LatticeValue(ix, iy + 1, s), v11 = LatticeValue(ix + 1, iy + 1, s);
   const double a = v00 + (v10 - v00) * tx;
   const double b = v01 + (v11 - v01) * tx;
   return a + (b - a) * ty;
@@ -58,7 +71,7 @@ double Fbm(const Eigen::Vector2d& p, double wavelength, int octaves, double gain
 
 double PulseTrain(double x, double period, double width, double fp) {
   if (fp < 1e-9) {
-    const double f = x - std::floor(x / period) * period;
+    const double f = x - FastFloor(x / period) * period;
     return f < width ? 1.0 : 0.0;
   }
   const double covered =

@@ -18,6 +18,10 @@ namespace urbanmvs::sim {
 
 struct RenderOptions {
   int supersampling = 3;       // samples per pixel along each axis, in [1, 8]
+  // Pixels: texture detail finer than 2-4 times this is faded to its mean before sampling. 1 band-limits the
+  // textures to the pixel grid, so that a resampled (warped) view agrees with a direct rendering; smaller
+  // values give sharper but aliased textures. In [0.25, 8].
+  double texture_filter_width = 1.0;
   double noise_sigma = 0.0;    // Gaussian image noise, grey levels (0-255), >= 0
   bool color = true;           // RGB (3 channels) or grey (1 channel)
   uint64_t noise_seed = 0;     // noise stream: give every view its own (the generator: seed, camera, frame)

@@ -119,6 +119,7 @@ class Scene {
   struct ObjectRef {
     ObjectType type;
     int index;
+    double x0, x1, y0, y1;  // the object's extent in x and y, to skip it cheaply
   };
   bool IntersectObject(const ObjectRef& ref, const Eigen::Vector3d& origin,
                        const Eigen::Vector3d& direction, const Eigen::Vector3d& inv_direction,

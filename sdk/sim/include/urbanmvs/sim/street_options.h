@@ -25,6 +25,9 @@ struct SyntheticStreetOptions {
   // Samples per pixel along each axis (box filter over the pixel): 1 = no anti-aliasing, 3 = 3 x 3. In [1, 8].
   // Depth, normal and label always come from the ray through the pixel centre.
   int supersampling = 3;
+  // Pixels: procedural texture detail finer than 2-4 times this is faded out (band-limited to the pixel grid,
+  // so views from different distances agree after warping; see RenderOptions). In [0.25, 8].
+  double texture_filter_width = 1.0;
   // Standard deviation of the Gaussian noise added to every pixel, grey levels (0-255); >= 0.
   double image_noise_sigma = 1.0;
   // true: 3-channel RGB images (like KITTI image_2); false: 1-channel grey.
