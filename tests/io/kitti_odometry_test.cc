@@ -133,7 +133,7 @@ TEST(KittiOdometry, RealPosesRangeStepAndRightCamera) {
               -333.4597 / 707.0912 - 46.88783 / 707.0912 +
                   601.8873 * (6.203223e-03 - 3.318498e-03) / 707.0912,
               1e-9);
-  EXPECT_NEAR(T_right_left.translation().norm(), 0.532, 0.005);
+  EXPECT_NEAR(T_right_left.translation().norm(), 0.5355, 0.001);
 }
 
 // A tiny made-up stereo sequence with scans and a LiDAR extrinsic.
