@@ -1,3 +1,6 @@
+# The synthetic street against its own analytic scene: geometry, photometry, LiDAR, keypoints, determinism.
 urbanmvs_add_test(sim_test
-  SOURCES street_fixture.cc options_test.cc photometric_test.cc
-  DEPS urbanmvs::sim)
+  SOURCES street_fixture.cc determinism_test.cc geometry_test.cc keypoints_test.cc lidar_test.cc
+          options_test.cc photometric_test.cc
+  DEPS urbanmvs::sim
+  TIMEOUT 300)
