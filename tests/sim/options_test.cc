@@ -64,9 +64,16 @@ TEST(StreetRig, CameraKeepsTheFieldOfViewAtOtherSizes) {
   const PinholeCamera small = StreetCamera(o);
   EXPECT_EQ(small.width, 320);
   EXPECT_EQ(small.height, 96);
-  // The image borders see the same rays: the left edge (u = -0.5) and the bottom edge (v = h - 0.5).
+  EXPECT_DOUBLE_EQ(small.fx, small.fy);  // square pixels
+  // The left and right image edges (u = -0.5, w - 0.5) see the same rays; the bottom edge (v = h - 0.5)
+  // within the 0.7 % difference of the aspect ratios.
   EXPECT_NEAR((-0.5 - small.cx) / small.fx, (-0.5 - full.cx) / full.fx, 1e-12);
-  EXPECT_NEAR((95.5 - small.cy) / small.fy, (374.5 - full.cy) / full.fy, 1e-12);
+  EXPECT_NEAR((319.5 - small.cx) / small.fx, (1241.5 - full.cx) / full.fx, 1e-12);
+  EXPECT_NEAR((95.5 - small.cy) / small.fy, (374.5 - full.cy) / full.fy, 0.007 * (374.5 - full.cy) / full.fy);
+  // The size of the reference gives the reference.
+  o.width = 1242;
+  o.height = 375;
+  EXPECT_DOUBLE_EQ(StreetCamera(o).cy, 172.854);
 }
 
 TEST(StreetRig, PosesBaselineAndLidarMounting) {

@@ -22,15 +22,18 @@ std::string FrameName(int index) {
 }  // namespace
 
 PinholeCamera StreetCamera(const SyntheticStreetOptions& options) {
-  PinholeCamera reference;
-  reference.width = kReferenceWidth;
-  reference.height = kReferenceHeight;
-  reference.fx = options.reference_fx;
-  reference.fy = options.reference_fy;
-  reference.cx = options.reference_cx;
-  reference.cy = options.reference_cy;
-  if (options.width == kReferenceWidth && options.height == kReferenceHeight) return reference;
-  return reference.Resized(options.width, options.height);
+  // One scale for both focal lengths keeps the pixels square (fx = fy as in KITTI) and the horizontal field
+  // of view exact; the principal point keeps its relative position (pixel-centre aware, as Resized()).
+  const double sx = static_cast<double>(options.width) / kReferenceWidth;
+  const double sy = static_cast<double>(options.height) / kReferenceHeight;
+  PinholeCamera camera;
+  camera.width = options.width;
+  camera.height = options.height;
+  camera.fx = options.reference_fx * sx;
+  camera.fy = options.reference_fy * sx;
+  camera.cx = (options.reference_cx + 0.5) * sx - 0.5;
+  camera.cy = (options.reference_cy + 0.5) * sy - 0.5;
+  return camera;
 }
 
 Pose StreetPose(const SyntheticStreetOptions& options, int frame) {

@@ -16,8 +16,10 @@ struct SyntheticStreetOptions {
   // ---- Images ------------------------------------------------------------------------------------------
   int width = 1242;  // pixels, >= 16
   int height = 375;  // pixels, >= 16
-  // Intrinsics at the reference size 1242 x 375 (KITTI raw 2011_09_26, camera 2), in pixels. Other sizes get
-  // PinholeCamera::Resized() of this camera, so e.g. 320 x 96 has the same field of view (about 81 x 29 deg).
+  // Intrinsics at the reference size 1242 x 375 (KITTI raw 2011_09_26, camera 2), in pixels. Other sizes
+  // scale both focal lengths by width / 1242 (square pixels, the same horizontal field of view of about
+  // 81 deg) and keep the principal point's relative position, so e.g. 320 x 96 sees the same street (its
+  // vertical field of view is 0.7 % smaller, as its aspect ratio is 0.7 % wider).
   double reference_fx = 721.5377;  // > 0
   double reference_fy = 721.5377;  // > 0
   double reference_cx = 609.5593;  // in [0, 1242)
