@@ -533,12 +533,21 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
     }
   }
 
-  // Refinement: random, perturbed and mixed hypotheses around the best one.
+  // Refinement: random, perturbed and mixed hypotheses around the best one. With a planar prior the
+  // "random" hypothesis is drawn around the prior (depth within 3 sigma_d, normal within sigma_a), as in ACMP.
   const Vec3f ray = hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y));
   const Vec3f n_now = NormalOf(best);
   const float d_now = best.depth > 0.f ? best.depth : RandomDepth(f, rng);
-  const float d_rand = RandomDepth(f, rng);
-  const Vec3f n_rand = RandomNormal(ray, rng);
+  float d_rand;
+  Vec3f n_rand;
+  if (prior != nullptr) {
+    d_rand = fminf(f.max_depth, fmaxf(f.min_depth, prior->depth + 3.f * pass.sigma_depth *
+                                                                     (2.f * rng.Uniform() - 1.f)));
+    n_rand = PerturbNormal(NormalOf(*prior), ray, pass.sigma_angle, rng);
+  } else {
+    d_rand = RandomDepth(f, rng);
+    n_rand = RandomNormal(ray, rng);
+  }
   const float d_pert = fminf(f.max_depth, fmaxf(f.min_depth, d_now * (1.f + pass.perturbation *
                                                                       (2.f * rng.Uniform() - 1.f))));
   const Vec3f n_pert = PerturbNormal(n_now, ray, pass.perturbation * hd::kPi, rng);
