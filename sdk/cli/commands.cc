@@ -5,11 +5,13 @@ namespace urbanmvs::cli {
 // One declaration and one table row per command; each lives in <name>_command.cc.
 int RunInfo(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
+int RunEval(int argc, char** argv);
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"info", "frames, intrinsics, baselines and LiDAR coverage of a dataset", RunInfo},
       {"simulate", "render the synthetic street with exact ground truth (KITTI layout)", RunSimulate},
+      {"eval", "depth metrics of predicted depth maps against ground truth (BASELINES.md)", RunEval},
   };
   return commands;
 }

@@ -6,6 +6,7 @@ urbanmvs_add_library(eval
     src/depth_colormap.cc
     src/depth_metrics.cc
     src/depth_preview.cc
+    src/evaluate_depth.cc
     src/json.cc
     src/lidar_ground_truth.cc
     src/metrics_accumulator.cc
