@@ -56,48 +56,31 @@ size_t TypeSize(PlyType t) {
 
 bool IsFloat(PlyType t) { return t == PlyType::kFloat32 || t == PlyType::kFloat64; }
 
+template <typename T>
+double Load(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return static_cast<double>(v);
+}
+
 double Decode(const char* p, PlyType t) {
   switch (t) {
-    case PlyType::kInt8: {
-      int8_t v;
-      std::memcpy(&v, p, 1);
-      return v;
-    }
-    case PlyType::kUint8: {
-      uint8_t v;
-      std::memcpy(&v, p, 1);
-      return v;
-    }
-    case PlyType::kInt16: {
-      int16_t v;
-      std::memcpy(&v, p, 2);
-      return v;
-    }
-    case PlyType::kUint16: {
-      uint16_t v;
-      std::memcpy(&v, p, 2);
-      return v;
-    }
-    case PlyType::kInt32: {
-      int32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    case PlyType::kUint32: {
-      uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    case PlyType::kFloat32: {
-      float v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    case PlyType::kFloat64: {
-      double v;
-      std::memcpy(&v, p, 8);
-      return v;
-    }
+    case PlyType::kInt8:
+      return Load<int8_t>(p);
+    case PlyType::kUint8:
+      return Load<uint8_t>(p);
+    case PlyType::kInt16:
+      return Load<int16_t>(p);
+    case PlyType::kUint16:
+      return Load<uint16_t>(p);
+    case PlyType::kInt32:
+      return Load<int32_t>(p);
+    case PlyType::kUint32:
+      return Load<uint32_t>(p);
+    case PlyType::kFloat32:
+      return Load<float>(p);
+    case PlyType::kFloat64:
+      return Load<double>(p);
   }
   return 0;
 }
