@@ -48,7 +48,7 @@ struct DepthMetrics {
 // the same size and follows the Frame::mask convention: pixels where mask == 0 are ignored
 // altogether (neither ground truth nor evaluated), e.g. the seed pixels of a seeded run
 // (ScanSplit::eval_mask). Throws InputError (source "depth metrics") if the sizes differ or a map
-// has more than one channel.
+// has more than one channel, and (source "EvalOptions") if options.Check() fails.
 DepthMetrics ComputeDepthMetrics(const ImageF& pred, const ImageF& gt,
                                  const EvalOptions& options = {}, const ImageU8& mask = {});
 
