@@ -77,7 +77,9 @@ TEST(Determinism, ThreadCountDoesNotChangeTheOutput) {
   model.num_threads = 4;
   const LidarScan s4 = SimulateLidarScan(street.scene, T_world_lidar, model);
   ASSERT_EQ(s1.points.size(), s4.points.size());
-  EXPECT_EQ(std::memcmp(s1.points.data(), s4.points.data(), s1.points.size() * sizeof(Eigen::Vector4f)), 0);
+  EXPECT_EQ(
+      std::memcmp(s1.points.data(), s4.points.data(), s1.points.size() * sizeof(Eigen::Vector4f)),
+      0);
 }
 
 TEST(Determinism, DifferentSeedGivesADifferentStreet) {
@@ -120,7 +122,8 @@ TEST(Determinism, NoiseIsPerViewAndOnlyNoise) {
   const ImageU8& right = noisy.sequence.right_frames[0].image;
   EXPECT_GT(FractionDiffering(n, right), 0.5);
   // Right camera stream differs from the left one: the noise of the two views is uncorrelated.
-  RenderOptions left_options = StreetRenderOptions(o, 0, 0), right_options = StreetRenderOptions(o, 0, 1);
+  RenderOptions left_options = StreetRenderOptions(o, 0, 0),
+                right_options = StreetRenderOptions(o, 0, 1);
   EXPECT_NE(left_options.noise_seed, right_options.noise_seed);
   EXPECT_NE(StreetRenderOptions(o, 1, 0).noise_seed, left_options.noise_seed);
 }

@@ -22,7 +22,8 @@ double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-// Road pixels: depth = the analytic depth of the plane y = road_y along the pixel's ray, normal = up.
+// Road pixels: depth = the analytic depth of the plane y = road_y along the pixel's ray, normal =
+// up.
 void CheckRoad(const SyntheticStreet& street) {
   const double road_y = street.scene.layout().road_y;
   for (int k = 0; k < street.sequence.size(); ++k) {
@@ -41,7 +42,8 @@ void CheckRoad(const SyntheticStreet& street) {
         const double analytic = (road_y - C.y()) / down_camera.dot(ray);
         const double depth = street.depth[k](x, y);
         max_depth_error = std::max(max_depth_error, std::abs(depth - analytic) / analytic);
-        max_angle = std::max(max_angle, AngleBetween(NormalAt(street.normal[k], x, y), -down_camera));
+        max_angle =
+            std::max(max_angle, AngleBetween(NormalAt(street.normal[k], x, y), -down_camera));
         ++count;
       }
     }
@@ -59,7 +61,8 @@ TEST(Geometry, RoadDepthAndNormalWithYawAndLateralMotion) {
   CheckRoad(street);
 }
 
-// Facade pixels: the back-projected point lies on a face of a building, and the normal is that face's normal.
+// Facade pixels: the back-projected point lies on a face of a building, and the normal is that
+// face's normal.
 TEST(Geometry, FacadePointsLieOnBuildingFaces) {
   const SyntheticStreet& street = WeavingStreet();
   const auto& buildings = street.scene.layout().buildings;
@@ -86,7 +89,8 @@ TEST(Geometry, FacadePointsLieOnBuildingFaces) {
           int axis;
           n_world.cwiseAbs().maxCoeff(&axis);
           const double face = n_world[axis] > 0 ? b.max[axis] : b.min[axis];
-          if (std::abs(P[axis] - face) < tolerance && std::abs(std::abs(n_world[axis]) - 1) < 1e-6) {
+          if (std::abs(P[axis] - face) < tolerance &&
+              std::abs(std::abs(n_world[axis]) - 1) < 1e-6) {
             ++on_face;
             break;
           }
@@ -98,7 +102,8 @@ TEST(Geometry, FacadePointsLieOnBuildingFaces) {
   EXPECT_EQ(on_face, checked);
 }
 
-// The white wall is the front of a left building: its normal is +x in the world (towards the street).
+// The white wall is the front of a left building: its normal is +x in the world (towards the
+// street).
 TEST(Geometry, TexturelessWallFacesTheStreet) {
   const SyntheticStreet& street = SmallStreet();
   int count = 0;
@@ -106,7 +111,8 @@ TEST(Geometry, TexturelessWallFacesTheStreet) {
   for (int y = 0; y < street.depth[0].height(); ++y) {
     for (int x = 0; x < street.depth[0].width(); ++x) {
       if (street.labels[0](x, y) != L(Label::kWallTextureless)) continue;
-      max_angle = std::max(max_angle, AngleBetween(NormalAt(street.normal[0], x, y), Eigen::Vector3d::UnitX()));
+      max_angle = std::max(
+          max_angle, AngleBetween(NormalAt(street.normal[0], x, y), Eigen::Vector3d::UnitX()));
       ++count;
     }
   }
@@ -114,7 +120,8 @@ TEST(Geometry, TexturelessWallFacesTheStreet) {
   EXPECT_LT(max_angle, 1e-6);  // frame 0 is the world frame
 }
 
-// Pole pixels lie on the cylinder, and the facade (or road) next to a pole in the same row is farther away.
+// Pole pixels lie on the cylinder, and the facade (or road) next to a pole in the same row is
+// farther away.
 TEST(Geometry, PolesAreOnTheCylinderAndNearerThanTheFacadeBehind) {
   const SyntheticStreet& street = SmallStreet();
   const auto& poles = street.scene.layout().poles;

@@ -39,7 +39,8 @@ TEST(Keypoints, LieOnTexture) {
   for (const SimKeypoint& kp : street.keypoints) {
     const Frame& frame = street.sequence.frames[kp.anchor_frame];
     // The true point projects exactly onto the detection's pixel centre.
-    const Eigen::Vector2d uv = frame.camera.Project(frame.T_world_camera.inverse() * kp.true_position);
+    const Eigen::Vector2d uv =
+        frame.camera.Project(frame.T_world_camera.inverse() * kp.true_position);
     const int x = static_cast<int>(std::lround(uv.x())), y = static_cast<int>(std::lround(uv.y()));
     ASSERT_NEAR(uv.x(), x, 1e-6);
     ASSERT_NEAR(uv.y(), y, 1e-6);
@@ -99,15 +100,18 @@ TEST(Keypoints, ObservationsAreTracksOfVisibleProjections) {
       SurfaceHit blocker;
       EXPECT_FALSE(
           street.scene.Intersect(origin, to_point.normalized(), 0.999 * to_point.norm(), &blocker));
-      // And on surfaces wider than a pixel, the ground-truth depth shows it near the projection. (Far poles
-      // are thinner than a pixel: the pixel-centre rays of the depth map may all pass beside them.)
+      // And on surfaces wider than a pixel, the ground-truth depth shows it near the projection.
+      // (Far poles are thinner than a pixel: the pixel-centre rays of the depth map may all pass
+      // beside them.)
       if (anchor_label == static_cast<uint8_t>(Label::kPole)) continue;
-      const int x = static_cast<int>(std::lround(uv.x())), y = static_cast<int>(std::lround(uv.y()));
+      const int x = static_cast<int>(std::lround(uv.x())),
+                y = static_cast<int>(std::lround(uv.y()));
       float nearest = 1e9f;
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           if (street.depth[obs.frame].InBounds(x + dx, y + dy)) {
-            nearest = std::min(nearest, std::abs(street.depth[obs.frame](x + dx, y + dy) - float(p.z())));
+            nearest =
+                std::min(nearest, std::abs(street.depth[obs.frame](x + dx, y + dy) - float(p.z())));
           }
         }
       }
@@ -121,15 +125,16 @@ TEST(Keypoints, ObservationsAreTracksOfVisibleProjections) {
   EXPECT_GT(depth_checked, 5000);
 }
 
-// Re-drawn with strong noise so the statistics are clear: relative depth error of inliers ~ N(0, sigma_d),
-// outliers off by >= 20 %, pixel noise ~ N(0, sigma_p) per axis.
+// Re-drawn with strong noise so the statistics are clear: relative depth error of inliers ~ N(0,
+// sigma_d), outliers off by >= 20 %, pixel noise ~ N(0, sigma_p) per axis.
 TEST(Keypoints, NoiseStatisticsAsRequested) {
   const SyntheticStreet& street = SmallStreet();
   SyntheticStreetOptions o = street.options;
   o.keypoint_depth_noise = 0.05;
   o.keypoint_pixel_noise = 1.0;
   o.keypoint_outlier_fraction = 0.2;
-  const std::vector<SimKeypoint> keypoints = DetectKeypoints(o, street.scene, street.sequence, street.depth);
+  const std::vector<SimKeypoint> keypoints =
+      DetectKeypoints(o, street.scene, street.sequence, street.depth);
   ASSERT_GT(keypoints.size(), 1500u);
   double sum = 0, sum2 = 0, pixel_sum2 = 0;
   int inliers = 0, outliers = 0, pixels = 0, small_outlier_errors = 0;
@@ -162,12 +167,14 @@ TEST(Keypoints, NoiseStatisticsAsRequested) {
   EXPECT_NEAR(std_dev, 0.05, 0.1 * 0.05);
   EXPECT_NEAR(std::sqrt(pixel_sum2 / pixels), 1.0, 0.05);
 
-  // The anchor observation and the reported position agree: SLAM's point reprojects onto its measurement.
+  // The anchor observation and the reported position agree: SLAM's point reprojects onto its
+  // measurement.
   for (const SimKeypoint& kp : keypoints) {
     const Frame& anchor = street.sequence.frames[kp.anchor_frame];
     for (const SimObservation& obs : kp.observations) {
       if (obs.frame != kp.anchor_frame) continue;
-      const Eigen::Vector2d uv = anchor.camera.Project(anchor.T_world_camera.inverse() * kp.position);
+      const Eigen::Vector2d uv =
+          anchor.camera.Project(anchor.T_world_camera.inverse() * kp.position);
       EXPECT_NEAR((uv - obs.pixel).norm(), 0.0, 1e-6);
     }
   }

@@ -52,13 +52,14 @@ TEST(Lidar, SixtyFourRingsAtTheHdl64Elevations) {
     EXPECT_LE(p.w(), 1.0f);
   }
   EXPECT_EQ(rings.size(), 64u);
-  EXPECT_LT(max_offset, 1e-3);  // degrees: noise is along the ray, the direction is exact (float points)
+  EXPECT_LT(max_offset,
+            1e-3);  // degrees: noise is along the ray, the direction is exact (float points)
   EXPECT_NEAR(BeamElevation(model, 0), 2.0, 1e-12);
   EXPECT_NEAR(BeamElevation(model, 63), -24.8, 1e-12);
 }
 
-// Each point's range against the exact surface along its beam: within the 3-sigma truncation of the noise,
-// with the requested standard deviation.
+// Each point's range against the exact surface along its beam: within the 3-sigma truncation of the
+// noise, with the requested standard deviation.
 TEST(Lidar, RangesMatchTheAnalyticSurfaceWithinTheNoise) {
   const SyntheticStreet& street = SmallStreet();
   const Sequence& seq = street.sequence;
@@ -85,10 +86,12 @@ TEST(Lidar, RangesMatchTheAnalyticSurfaceWithinTheNoise) {
       max_error = std::max(max_error, std::abs(error));
       ++n;
       if (hit.label == Label::kRoad || hit.label == Label::kRoadTextureless) {
-        // Analytic: the world point is on the plane y = road_y, off by the range error times |dir.y|.
+        // Analytic: the world point is on the plane y = road_y, off by the range error times
+        // |dir.y|.
         const Eigen::Vector3d world = T_world_lidar * p;
-        max_road_error = std::max(max_road_error, std::abs(world.y() - street.scene.layout().road_y) -
-                                                      3 * sigma * std::abs(dir.y()));
+        max_road_error =
+            std::max(max_road_error, std::abs(world.y() - street.scene.layout().road_y) -
+                                         3 * sigma * std::abs(dir.y()));
         ++road;
       }
     }
@@ -104,8 +107,9 @@ TEST(Lidar, RangesMatchTheAnalyticSurfaceWithinTheNoise) {
   }
 }
 
-// The LiDAR sits 0.3 m above and 0.27 m behind the camera, so it sees surfaces the camera does not (behind
-// poles and signs, over their tops): such points exist and their camera rays hit something nearer.
+// The LiDAR sits 0.3 m above and 0.27 m behind the camera, so it sees surfaces the camera does not
+// (behind poles and signs, over their tops): such points exist and their camera rays hit something
+// nearer.
 TEST(Lidar, SomePointsAreOccludedFromTheCamera) {
   const SyntheticStreet& street = SmallStreet();
   const Sequence& seq = street.sequence;
@@ -121,7 +125,8 @@ TEST(Lidar, SomePointsAreOccludedFromTheCamera) {
       const Eigen::Vector3d world = frame.T_world_camera * p;
       const Eigen::Vector3d origin = frame.T_world_camera.translation();
       SurfaceHit hit;
-      if (street.scene.Intersect(origin, (world - origin).normalized(), 0.9 * (world - origin).norm(), &hit)) {
+      if (street.scene.Intersect(origin, (world - origin).normalized(),
+                                 0.9 * (world - origin).norm(), &hit)) {
         ++occluded;
       }
     }

@@ -65,11 +65,12 @@ TEST(StreetRig, CameraKeepsTheFieldOfViewAtOtherSizes) {
   EXPECT_EQ(small.width, 320);
   EXPECT_EQ(small.height, 96);
   EXPECT_DOUBLE_EQ(small.fx, small.fy);  // square pixels
-  // The left and right image edges (u = -0.5, w - 0.5) see the same rays; the bottom edge (v = h - 0.5)
-  // within the 0.7 % difference of the aspect ratios.
+  // The left and right image edges (u = -0.5, w - 0.5) see the same rays; the bottom edge (v = h -
+  // 0.5) within the 0.7 % difference of the aspect ratios.
   EXPECT_NEAR((-0.5 - small.cx) / small.fx, (-0.5 - full.cx) / full.fx, 1e-12);
   EXPECT_NEAR((319.5 - small.cx) / small.fx, (1241.5 - full.cx) / full.fx, 1e-12);
-  EXPECT_NEAR((95.5 - small.cy) / small.fy, (374.5 - full.cy) / full.fy, 0.007 * (374.5 - full.cy) / full.fy);
+  EXPECT_NEAR((95.5 - small.cy) / small.fy, (374.5 - full.cy) / full.fy,
+              0.007 * (374.5 - full.cy) / full.fy);
   // The size of the reference gives the reference.
   o.width = 1242;
   o.height = 375;
@@ -93,14 +94,18 @@ TEST(StreetRig, PosesBaselineAndLidarMounting) {
   EXPECT_NEAR(RotationAngle(p0), 2.0 * M_PI / 180, 1e-12);
   EXPECT_GT((p0.linear() * Eigen::Vector3d::UnitZ()).x(), 0.03);
 
-  EXPECT_NEAR((StreetRightFromLeft(o).translation() - Eigen::Vector3d(0.54, 0, 0)).norm(), 0, 1e-15);
+  EXPECT_NEAR((StreetRightFromLeft(o).translation() - Eigen::Vector3d(0.54, 0, 0)).norm(), 0,
+              1e-15);
 
   const Pose T_cl = StreetCameraFromLidar(o);
   EXPECT_TRUE(IsValidPose(T_cl));
   // LiDAR forward = camera forward, LiDAR up = camera -y, LiDAR left = camera -x.
-  EXPECT_NEAR((T_cl.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-15);
-  EXPECT_NEAR((T_cl.linear() * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitY()).norm(), 0, 1e-15);
-  EXPECT_NEAR((T_cl.linear() * Eigen::Vector3d::UnitY() + Eigen::Vector3d::UnitX()).norm(), 0, 1e-15);
+  EXPECT_NEAR((T_cl.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitZ()).norm(), 0,
+              1e-15);
+  EXPECT_NEAR((T_cl.linear() * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitY()).norm(), 0,
+              1e-15);
+  EXPECT_NEAR((T_cl.linear() * Eigen::Vector3d::UnitY() + Eigen::Vector3d::UnitX()).norm(), 0,
+              1e-15);
   // Mounted 0.3 m above (camera -y) and 0.27 m behind (camera -z) the camera.
   EXPECT_NEAR((T_cl.translation() - Eigen::Vector3d(0, -0.3, -0.27)).norm(), 0, 1e-15);
 }

@@ -38,8 +38,9 @@ bool SampleBilinear(const ImageF& image, double u, double v, float* value) {
   const int x0 = std::min(static_cast<int>(u), image.width() - 2);
   const int y0 = std::min(static_cast<int>(v), image.height() - 2);
   const double fx = u - x0, fy = v - y0;
-  *value = static_cast<float>((1 - fx) * (1 - fy) * image(x0, y0) + fx * (1 - fy) * image(x0 + 1, y0) +
-                              (1 - fx) * fy * image(x0, y0 + 1) + fx * fy * image(x0 + 1, y0 + 1));
+  *value =
+      static_cast<float>((1 - fx) * (1 - fy) * image(x0, y0) + fx * (1 - fy) * image(x0 + 1, y0) +
+                         (1 - fx) * fy * image(x0, y0 + 1) + fx * fy * image(x0 + 1, y0 + 1));
   return true;
 }
 

@@ -63,10 +63,12 @@ TEST(StreetIo, KittiLayoutReadsBackAsGenerated) {
     double max_error = 0;
     for (size_t i = 0; i < depth.size(); ++i) {
       ASSERT_EQ(depth.data()[i] > 0, street.depth[k].data()[i] > 0);
-      max_error = std::max<double>(max_error, std::abs(depth.data()[i] - street.depth[k].data()[i]));
+      max_error =
+          std::max<double>(max_error, std::abs(depth.data()[i] - street.depth[k].data()[i]));
     }
     EXPECT_LE(max_error, 1.0 / 512 + 1e-6);
-    const ImageF normal = io::ReadPfm(dir + "/normal_gt/" + fs::path(a.name).stem().string() + ".pfm");
+    const ImageF normal =
+        io::ReadPfm(dir + "/normal_gt/" + fs::path(a.name).stem().string() + ".pfm");
     EXPECT_EQ(normal.vector(), street.normal[k].vector());
     EXPECT_EQ(io::ReadImage(dir + "/labels_gt/" + a.name).vector(), street.labels[k].vector());
   }
@@ -90,11 +92,12 @@ TEST(StreetIo, KeypointsBecomeAColmapModel) {
     observed += image.NumObserved();
     const Frame& frame = street.sequence.frames[id - 1];
     EXPECT_EQ(image.name, frame.name);
-    EXPECT_LT((io::ColmapTWorldCamera(image).matrix() - frame.T_world_camera.matrix()).norm(), 1e-9);
+    EXPECT_LT((io::ColmapTWorldCamera(image).matrix() - frame.T_world_camera.matrix()).norm(),
+              1e-9);
   }
   EXPECT_EQ(observed, observations);
-  // Every track element reprojects near its 2D point (COLMAP's +0.5 convention undone): within the pixel
-  // noise for inliers; the stored error is the track's mean.
+  // Every track element reprojects near its 2D point (COLMAP's +0.5 convention undone): within the
+  // pixel noise for inliers; the stored error is the track's mean.
   double sum = 0;
   int count = 0;
   for (const auto& [id, point] : model.points3d) {
@@ -110,7 +113,8 @@ TEST(StreetIo, KeypointsBecomeAColmapModel) {
       ++count;
     }
   }
-  // Inlier tracks: depth noise 1 % and pixel noise 0.5 px reproject within about a pixel on average.
+  // Inlier tracks: depth noise 1 % and pixel noise 0.5 px reproject within about a pixel on
+  // average.
   EXPECT_LT(sum / count, 1.5);
 }
 

@@ -1,4 +1,5 @@
-// Scene appearance: procedural materials (asphalt, pavement, facades, poles, signs), the light and the sky.
+// Scene appearance: procedural materials (asphalt, pavement, facades, poles, signs), the light and
+// the sky.
 #include <algorithm>
 #include <cmath>
 
@@ -20,8 +21,8 @@ using internal::ToUnit;
 constexpr double kAmbient = 0.55;
 constexpr double kSun = 0.5;
 
-// Per-object random numbers in [-1, 1], detail that changes in steps (one value per brick, tile, window):
-// faded with the footprint like any other detail.
+// Per-object random numbers in [-1, 1], detail that changes in steps (one value per brick, tile,
+// window): faded with the footprint like any other detail.
 inline double StepValue(uint64_t seed, double i, double j) {
   return 2.0 * ToUnit(Hash(seed, static_cast<uint64_t>(static_cast<int64_t>(i)),
                            static_cast<uint64_t>(static_cast<int64_t>(j)))) -
@@ -42,11 +43,15 @@ Eigen::Vector3f Ground(const StreetLayout& layout, const Eigen::Vector2d& uv, do
     return Grey(0.36);  // the textureless stretch: no grain, no markings
   }
   if (asphalt) {
-    double level = 0.34 + 0.16 * Fbm(uv, 2.0, 7, 0.7, fp, seed) + 0.05 * Fbm(uv, 12.0, 2, 0.5, fp, seed + 50);
+    double level =
+        0.34 + 0.16 * Fbm(uv, 2.0, 7, 0.7, fp, seed) + 0.05 * Fbm(uv, 12.0, 2, 0.5, fp, seed + 50);
     double paint = 0;
-    for (double cx : layout.solid_lines_x) paint = std::max(paint, Interval(x, cx - 0.075, cx + 0.075, fp));
+    for (double cx : layout.solid_lines_x) {
+      paint = std::max(paint, Interval(x, cx - 0.075, cx + 0.075, fp));
+    }
     for (double cx : layout.dashed_lines_x) {
-      paint = std::max(paint, Interval(x, cx - 0.075, cx + 0.075, fp) * PulseTrain(z, 9.0, 3.0, fp));
+      paint =
+          std::max(paint, Interval(x, cx - 0.075, cx + 0.075, fp) * PulseTrain(z, 9.0, 3.0, fp));
     }
     level = level + paint * (0.8 - level);
     return Grey(level);
@@ -62,7 +67,8 @@ Eigen::Vector3f Ground(const StreetLayout& layout, const Eigen::Vector2d& uv, do
   return Tint(1.0f, 0.97f, 0.92f) * static_cast<float>(level + joint * (0.3 - level));
 }
 
-// Texture of a wall material at wall coordinates (u along the wall from its start, h above the road).
+// Texture of a wall material at wall coordinates (u along the wall from its start, h above the
+// road).
 double WallLevel(Material material, double u, double h, double fp, uint64_t seed) {
   const Eigen::Vector2d p(u, h);
   switch (material) {
@@ -73,21 +79,25 @@ double WallLevel(Material material, double u, double h, double fp, uint64_t seed
       const double mortar_h = PulseTrain(h + 0.5 * kMortar, kHeight, kMortar, fp);
       const double mortar_v = PulseTrain(shifted + 0.5 * kMortar, kLength, kMortar, fp);
       const double mortar = 1.0 - (1.0 - mortar_h) * (1.0 - mortar_v);
-      const double brick = 0.42 + 0.07 * DetailWeight(kHeight, fp) *
-                                      StepValue(seed, std::floor(shifted / kLength), row) +
-                           0.10 * Fbm(p, 1.5, 6, 0.6, fp, seed + 1);
+      const double brick =
+          0.42 +
+          0.07 * DetailWeight(kHeight, fp) * StepValue(seed, std::floor(shifted / kLength), row) +
+          0.10 * Fbm(p, 1.5, 6, 0.6, fp, seed + 1);
       return brick + mortar * (0.62 - brick);
     }
     case Material::kPlaster:
-      return 0.58 + 0.16 * Fbm(p, 1.5, 7, 0.7, fp, seed + 2) + 0.05 * Fbm(p, 6.0, 2, 0.5, fp, seed + 3);
+      return 0.58 + 0.16 * Fbm(p, 1.5, 7, 0.7, fp, seed + 2) +
+             0.05 * Fbm(p, 6.0, 2, 0.5, fp, seed + 3);
     case Material::kStone: {
       constexpr double kLength = 0.6, kHeight = 0.3, kJoint = 0.015;
       const double row = std::floor(h / kHeight);
       const double shifted = u + (static_cast<int64_t>(row) % 2 ? 0.3 : 0.0);
-      const double joint = 1.0 - (1.0 - PulseTrain(h + 0.5 * kJoint, kHeight, kJoint, fp)) *
-                                     (1.0 - PulseTrain(shifted + 0.5 * kJoint, kLength, kJoint, fp));
-      const double block = 0.55 + 0.08 * DetailWeight(kHeight, fp) *
-                                      StepValue(seed + 4, std::floor(shifted / kLength), row) +
+      const double joint =
+          1.0 - (1.0 - PulseTrain(h + 0.5 * kJoint, kHeight, kJoint, fp)) *
+                    (1.0 - PulseTrain(shifted + 0.5 * kJoint, kLength, kJoint, fp));
+      const double block = 0.55 +
+                           0.08 * DetailWeight(kHeight, fp) *
+                               StepValue(seed + 4, std::floor(shifted / kLength), row) +
                            0.12 * Fbm(p, 1.0, 6, 0.65, fp, seed + 5);
       return block + joint * (0.35 - block);
     }
@@ -95,8 +105,9 @@ double WallLevel(Material material, double u, double h, double fp, uint64_t seed
       constexpr double kPanel = 3.0, kJoint = 0.02;
       const double joint = 1.0 - (1.0 - PulseTrain(h + 0.5 * kJoint, kPanel, kJoint, fp)) *
                                      (1.0 - PulseTrain(u + 0.5 * kJoint, kPanel, kJoint, fp));
-      const double panel = 0.5 + 0.04 * DetailWeight(kPanel, fp) *
-                                     StepValue(seed + 6, std::floor(u / kPanel), std::floor(h / kPanel)) +
+      const double panel = 0.5 +
+                           0.04 * DetailWeight(kPanel, fp) *
+                               StepValue(seed + 6, std::floor(u / kPanel), std::floor(h / kPanel)) +
                            0.14 * Fbm(p, 2.0, 7, 0.7, fp, seed + 7);
       return panel + joint * (0.3 - panel);
     }
@@ -113,9 +124,11 @@ Eigen::Vector3f BuildingAlbedo(const StreetLayout& layout, const Building& b, co
   // u runs along the face from its start.
   const double u = hit.normal.x() != 0 ? hit.point.z() - b.min.z() : hit.point.x() - b.min.x();
   if (hit.face != 0) {
-    return Tint(0.97f, 0.98f, 1.0f) * static_cast<float>(WallLevel(Material::kConcrete, u, h, fp, seed));
+    return Tint(0.97f, 0.98f, 1.0f) *
+           static_cast<float>(WallLevel(Material::kConcrete, u, h, fp, seed));
   }
-  const Eigen::Vector3f wall = b.tint * static_cast<float>(WallLevel(b.front_material, u, h, fp, seed));
+  const Eigen::Vector3f wall =
+      b.tint * static_cast<float>(WallLevel(b.front_material, u, h, fp, seed));
   if (b.front_material == Material::kWhite) return wall;
 
   // Windows: a grid of glass panes in light frames, one row per floor, below the roof line.
@@ -131,22 +144,26 @@ Eigen::Vector3f BuildingAlbedo(const StreetLayout& layout, const Building& b, co
   const double in_floors = Interval(h, 0.0, num_floors * floor_height, fp);
   const double face_length = hit.normal.x() != 0 ? b.max.z() - b.min.z() : b.max.x() - b.min.x();
   const double in_face = Interval(u, 0.4, face_length - 0.4, fp);
-  const double outer = in_floors * in_face *
-                       PulseTrain(u - phase + kFrame, period, width + 2 * kFrame, fp) *
-                       PulseTrain(h - sill + kFrame, floor_height, height + 2 * kFrame, fp);
+  const double across =
+      in_floors * in_face * PulseTrain(u - phase + kFrame, period, width + 2 * kFrame, fp);
+  if (across <= 0) return wall;  // between the columns of windows (most of a facade)
+  const double outer =
+      across * PulseTrain(h - sill + kFrame, floor_height, height + 2 * kFrame, fp);
+  if (outer <= 0) return wall;
   const double glass = in_floors * in_face * PulseTrain(u - phase, period, width, fp) *
                        PulseTrain(h - sill, floor_height, height, fp);
-  if (outer <= 0) return wall;
   const double pane = 0.16 +
                       0.05 * DetailWeight(period, fp) *
-                          StepValue(seed + 8, std::floor((u - phase) / period), std::floor((h - sill) / floor_height)) +
+                          StepValue(seed + 8, std::floor((u - phase) / period),
+                                    std::floor((h - sill) / floor_height)) +
                       0.06 * Fbm(Eigen::Vector2d(u, h), 0.8, 3, 0.5, fp, seed + 9);
   const Eigen::Vector3f frame = Grey(0.78);
   return wall * static_cast<float>(1.0 - outer) + frame * static_cast<float>(outer - glass) +
          Tint(0.85f, 0.95f, 1.1f) * static_cast<float>(pane * glass);
 }
 
-Eigen::Vector3f PoleAlbedo(const StreetLayout& layout, int index, const SurfaceHit& hit, double fp) {
+Eigen::Vector3f PoleAlbedo(const StreetLayout& layout, int index, const SurfaceHit& hit,
+                           double fp) {
   const uint64_t seed = Hash(layout.texture_seed, 303, index);
   // Galvanized steel with vertical streaks and a reflective band every metre.
   const Eigen::Vector2d streak(hit.uv.x() * 4.0, hit.uv.y() * 0.5);
@@ -156,7 +173,8 @@ Eigen::Vector3f PoleAlbedo(const StreetLayout& layout, int index, const SurfaceH
   return Tint(0.95f, 1.0f, 1.05f) * static_cast<float>(level);
 }
 
-Eigen::Vector3f SignAlbedo(const StreetLayout& layout, const Sign& s, const SurfaceHit& hit, double fp) {
+Eigen::Vector3f SignAlbedo(const StreetLayout& layout, const Sign& s, const SurfaceHit& hit,
+                           double fp) {
   const uint64_t seed = Hash(layout.texture_seed, 404, s.texture_id);
   if (hit.face != 0) return Grey(0.42 + 0.04 * Fbm(hit.uv, 0.3, 3, 0.5, fp, seed));
   // A round traffic sign on a grey plate: red ring, white disc, two dark "digits".

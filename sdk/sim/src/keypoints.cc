@@ -1,4 +1,5 @@
-// SLAM-like sparse keypoints: detected where the image has texture, tracked where visible, with noise.
+// SLAM-like sparse keypoints: detected where the image has texture, tracked where visible, with
+// noise.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,8 +29,8 @@ ImageF GradientMagnitude(const ImageU8& image) {
   return g;
 }
 
-// Pixels whose gradient is >= threshold and a strict local maximum of its 3x3 neighbourhood (ties broken by
-// the pixel index), with a valid depth.
+// Pixels whose gradient is >= threshold and a strict local maximum of its 3x3 neighbourhood (ties
+// broken by the pixel index), with a valid depth.
 std::vector<int> Candidates(const ImageF& gradient, const ImageF& depth, double threshold) {
   std::vector<int> out;
   const int w = gradient.width(), h = gradient.height();
@@ -57,7 +58,8 @@ std::vector<int> Candidates(const ImageF& gradient, const ImageF& depth, double 
 }  // namespace
 
 std::vector<SimKeypoint> DetectKeypoints(const SyntheticStreetOptions& options, const Scene& scene,
-                                         const Sequence& sequence, const std::vector<ImageF>& depth) {
+                                         const Sequence& sequence,
+                                         const std::vector<ImageF>& depth) {
   const int num_frames = sequence.size();
   if (options.keypoints_per_frame <= 0 || num_frames == 0) return {};
   std::vector<std::vector<SimKeypoint>> per_frame(num_frames);
@@ -80,11 +82,13 @@ std::vector<SimKeypoint> DetectKeypoints(const SyntheticStreetOptions& options, 
     for (int i = 0; i < count; ++i) {
       const int index = order[i].second;
       const int x = index % camera.width, y = index / camera.width;
-      // The exact surface point of the pixel centre (the float depth map is only the detector's mask).
+      // The exact surface point of the pixel centre (the float depth map is only the detector's
+      // mask).
       const Eigen::Vector3d ray_camera = camera.Unproject(x, y, 1.0).normalized();
       const Eigen::Vector3d ray = T_wc.linear() * ray_camera;
       SurfaceHit hit;
-      if (!scene.Intersect(T_wc.translation(), ray, std::numeric_limits<double>::infinity(), &hit)) {
+      if (!scene.Intersect(T_wc.translation(), ray, std::numeric_limits<double>::infinity(),
+                           &hit)) {
         continue;
       }
       const double true_depth = (T_wc.inverse() * hit.point).z();
@@ -96,9 +100,10 @@ std::vector<SimKeypoint> DetectKeypoints(const SyntheticStreetOptions& options, 
       kp.outlier = internal::ToUnit(internal::Hash(h, 1)) < options.keypoint_outlier_fraction;
       double factor;
       if (kp.outlier) {
-        // Off by a factor in [1.25, 3] or its inverse (log-uniform): an outright wrong triangulation.
-        const double magnitude =
-            std::log(1.25) + (std::log(3.0) - std::log(1.25)) * internal::ToUnit(internal::Hash(h, 2));
+        // Off by a factor in [1.25, 3] or its inverse (log-uniform): an outright wrong
+        // triangulation.
+        const double magnitude = std::log(1.25) + (std::log(3.0) - std::log(1.25)) *
+                                                      internal::ToUnit(internal::Hash(h, 2));
         factor = std::exp(internal::ToUnit(internal::Hash(h, 3)) < 0.5 ? -magnitude : magnitude);
       } else {
         factor = std::max(0.05, 1.0 + options.keypoint_depth_noise *
@@ -107,7 +112,8 @@ std::vector<SimKeypoint> DetectKeypoints(const SyntheticStreetOptions& options, 
       const Eigen::Vector2d anchor_pixel(
           x + options.keypoint_pixel_noise * internal::GaussianFromHash(internal::Hash(h, 5)),
           y + options.keypoint_pixel_noise * internal::GaussianFromHash(internal::Hash(h, 6)));
-      kp.position = T_wc * camera.Unproject(anchor_pixel.x(), anchor_pixel.y(), true_depth * factor);
+      kp.position =
+          T_wc * camera.Unproject(anchor_pixel.x(), anchor_pixel.y(), true_depth * factor);
 
       for (int j = first; j <= last; ++j) {
         if (j == k) {
@@ -127,7 +133,8 @@ std::vector<SimKeypoint> DetectKeypoints(const SyntheticStreetOptions& options, 
         const Eigen::Vector3d to_point = hit.point - origin;
         const double distance = to_point.norm();
         SurfaceHit blocker;
-        if (scene.Intersect(origin, to_point / distance, distance * (1.0 - 1e-6) - 1e-4, &blocker)) {
+        if (scene.Intersect(origin, to_point / distance, distance * (1.0 - 1e-6) - 1e-4,
+                            &blocker)) {
           continue;
         }
         const uint64_t hj = internal::Hash(h, 100 + j);

@@ -43,7 +43,9 @@ LidarScan SimulateLidarScan(const Scene& scene, const Pose& T_world_lidar, const
                             std::vector<Label>* labels) {
   std::string error;
   if (!model.Check(&error)) throw InputError("LidarModel", error);
-  if (!IsValidPose(T_world_lidar)) throw InputError("SimulateLidarScan", "T_world_lidar is not a valid pose");
+  if (!IsValidPose(T_world_lidar)) {
+    throw InputError("SimulateLidarScan", "T_world_lidar is not a valid pose");
+  }
   const int num_azimuths = NumAzimuths(model);
   const Eigen::Matrix3d R = T_world_lidar.linear();
   const Eigen::Vector3d origin = T_world_lidar.translation();
@@ -61,7 +63,9 @@ LidarScan SimulateLidarScan(const Scene& scene, const Pose& T_world_lidar, const
           const double azimuth = a * azimuth_step;  // from x (forward) towards y (left)
           const Eigen::Vector3d dir_lidar(ce * std::cos(azimuth), ce * std::sin(azimuth), se);
           const Eigen::Vector3d dir = R * dir_lidar;
-          if (!scene.Intersect(origin, dir, model.max_range, &hit) || hit.t < model.min_range) continue;
+          if (!scene.Intersect(origin, dir, model.max_range, &hit) || hit.t < model.min_range) {
+            continue;
+          }
           double range = hit.t;
           if (model.range_noise > 0) {
             const uint64_t h = internal::Hash(model.noise_seed, static_cast<uint64_t>(beam), a);
@@ -88,7 +92,9 @@ LidarScan SimulateLidarScan(const Scene& scene, const Pose& T_world_lidar, const
   }
   for (int beam = 0; beam < model.num_beams; ++beam) {
     scan.points.insert(scan.points.end(), points[beam].begin(), points[beam].end());
-    if (labels != nullptr) labels->insert(labels->end(), beam_labels[beam].begin(), beam_labels[beam].end());
+    if (labels != nullptr) {
+      labels->insert(labels->end(), beam_labels[beam].begin(), beam_labels[beam].end());
+    }
   }
   return scan;
 }

@@ -1,7 +1,7 @@
-// Counter-based randomness of the generator. Every random number is a hash of (seed, stream, counters), never
-// the state of a sequential generator shared between pixels, so results do not depend on the number of threads
-// or the order of evaluation, and are the same on every platform (no std:: distributions, whose output is
-// implementation-defined).
+// Counter-based randomness of the generator. Every random number is a hash of (seed, stream,
+// counters), never the state of a sequential generator shared between pixels, so results do not
+// depend on the number of threads or the order of evaluation, and are the same on every platform
+// (no std:: distributions, whose output is implementation-defined).
 #pragma once
 
 #include <cmath>
@@ -19,10 +19,14 @@ inline uint64_t Mix64(uint64_t x) {
 
 inline uint64_t Hash(uint64_t a, uint64_t b) { return Mix64(a ^ Mix64(b)); }
 inline uint64_t Hash(uint64_t a, uint64_t b, uint64_t c) { return Hash(Hash(a, b), c); }
-inline uint64_t Hash(uint64_t a, uint64_t b, uint64_t c, uint64_t d) { return Hash(Hash(a, b, c), d); }
+inline uint64_t Hash(uint64_t a, uint64_t b, uint64_t c, uint64_t d) {
+  return Hash(Hash(a, b, c), d);
+}
 
 // Uniform in [0, 1) with 53 random bits.
-inline double ToUnit(uint64_t h) { return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0); }
+inline double ToUnit(uint64_t h) {
+  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
+}
 
 // Standard normal from two hashed uniforms (Box-Muller).
 inline double GaussianFromHash(uint64_t h) {
@@ -31,7 +35,8 @@ inline double GaussianFromHash(uint64_t h) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
-// Standard normal truncated to [-limit, limit] by redrawing (deterministic: the k-th redraw hashes k).
+// Standard normal truncated to [-limit, limit] by redrawing (deterministic: the k-th redraw hashes
+// k).
 inline double TruncatedGaussianFromHash(uint64_t h, double limit) {
   for (uint64_t k = 0; k < 64; ++k) {
     const double g = GaussianFromHash(Hash(h, k));
@@ -40,7 +45,8 @@ inline double TruncatedGaussianFromHash(uint64_t h, double limit) {
   return 0.0;
 }
 
-// A small sequential generator for the scene layout (single-threaded, order is part of the definition).
+// A small sequential generator for the scene layout (single-threaded, order is part of the
+// definition).
 class Rng {
  public:
   explicit Rng(uint64_t seed) : state_(Mix64(seed ^ 0x2545f4914f6cdd1dULL)) {}

@@ -1,4 +1,5 @@
-// Camera rendering: a ray per (super)sample, box-filtered over the pixel; ground truth from the centre ray.
+// Camera rendering: a ray per (super)sample, box-filtered over the pixel; ground truth from the
+// centre ray.
 #include "urbanmvs/sim/render.h"
 
 #include <algorithm>
@@ -19,10 +20,11 @@ inline float Luma(const Eigen::Vector3f& rgb) {
   return 0.299f * rgb.x() + 0.587f * rgb.y() + 0.114f * rgb.z();
 }
 
-// Metres of surface covered by a footprint of `angular_size` radians: the distance times the angle, stretched
-// by the incidence angle (geometric mean of the two axes of the footprint ellipse; the cap keeps grazing views from
-// blurring away all texture).
-inline double Footprint(const SurfaceHit& hit, const Eigen::Vector3d& direction, double angular_size) {
+// Metres of surface covered by a footprint of `angular_size` radians: the distance times the angle,
+// stretched by the incidence angle (geometric mean of the two axes of the footprint ellipse; the
+// cap keeps grazing views from blurring away all texture).
+inline double Footprint(const SurfaceHit& hit, const Eigen::Vector3d& direction,
+                        double angular_size) {
   const double cos_incidence = std::max(0.05, std::abs(hit.normal.dot(direction)));
   return hit.t * angular_size / std::sqrt(cos_incidence);
 }
@@ -33,8 +35,8 @@ bool RenderOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GE(supersampling, 1);
   URBANMVS_CHECK_OPTION_LE(supersampling, 8);
   URBANMVS_CHECK_OPTION(noise_sigma >= 0 && noise_sigma <= 100, noise_sigma, "must be in [0, 100]");
-  URBANMVS_CHECK_OPTION(texture_filter_width >= 0.25 && texture_filter_width <= 8, texture_filter_width,
-                        "must be in [0.25, 8]");
+  URBANMVS_CHECK_OPTION(texture_filter_width >= 0.25 && texture_filter_width <= 8,
+                        texture_filter_width, "must be in [0.25, 8]");
   return true;
 }
 
@@ -43,7 +45,9 @@ RenderedView RenderView(const Scene& scene, const PinholeCamera& camera, const P
   std::string error;
   if (!camera.Check(&error)) throw InputError("RenderView camera", error);
   if (!options.Check(&error)) throw InputError("RenderOptions", error);
-  if (!IsValidPose(T_world_camera)) throw InputError("RenderView", "T_world_camera is not a valid pose");
+  if (!IsValidPose(T_world_camera)) {
+    throw InputError("RenderView", "T_world_camera is not a valid pose");
+  }
 
   const int width = camera.width, height = camera.height, ss = options.supersampling;
   const int channels = options.color ? 3 : 1;
@@ -110,7 +114,8 @@ RenderedView RenderView(const Scene& scene, const PinholeCamera& camera, const P
           for (int c = 0; c < channels; ++c) {
             double value = 255.0 * (channels == 1 ? Luma(mean) : mean[c]);
             if (options.noise_sigma > 0) {
-              value += options.noise_sigma * internal::GaussianFromHash(internal::Hash(pixel_seed, c));
+              value +=
+                  options.noise_sigma * internal::GaussianFromHash(internal::Hash(pixel_seed, c));
             }
             view.image(x, y, c) = static_cast<uint8_t>(std::clamp(std::lround(value), 0L, 255L));
           }

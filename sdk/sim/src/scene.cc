@@ -8,8 +8,9 @@
 namespace urbanmvs::sim {
 namespace {
 
-constexpr double kMinT = 1e-9;  // metres: hits closer than this to the origin are the origin's own surface
-constexpr double kFar = 1e7;    // metres: "infinitely" far, but finite for the slab bounds
+constexpr double kMinT =
+    1e-9;  // metres: hits closer than this to the origin are the origin's own surface
+constexpr double kFar = 1e7;      // metres: "infinitely" far, but finite for the slab bounds
 constexpr double kMargin = 1e-6;  // metres added to the ray's extent in a slab (rounding)
 
 }  // namespace
@@ -43,21 +44,24 @@ Scene::Scene(StreetLayout layout) : layout_(std::move(layout)) {
   std::vector<Extent> extents;
   for (int i = 0; i < static_cast<int>(layout_.buildings.size()); ++i) {
     const Building& b = layout_.buildings[i];
-    extents.push_back(
-        {{ObjectType::kBuilding, i, b.min.x(), b.max.x(), b.min.y(), b.max.y()}, b.min.z(), b.max.z()});
+    extents.push_back({{ObjectType::kBuilding, i, b.min.x(), b.max.x(), b.min.y(), b.max.y()},
+                       b.min.z(),
+                       b.max.z()});
   }
   for (int i = 0; i < static_cast<int>(layout_.poles.size()); ++i) {
     const Pole& p = layout_.poles[i];
-    extents.push_back({{ObjectType::kPole, i, p.x - p.radius, p.x + p.radius, p.top_y, layout_.road_y},
-                       p.z - p.radius,
-                       p.z + p.radius});
+    extents.push_back(
+        {{ObjectType::kPole, i, p.x - p.radius, p.x + p.radius, p.top_y, layout_.road_y},
+         p.z - p.radius,
+         p.z + p.radius});
   }
   for (int i = 0; i < static_cast<int>(layout_.signs.size()); ++i) {
     const Sign& s = layout_.signs[i];
-    extents.push_back({{ObjectType::kSign, i, s.center.x() - s.half_width, s.center.x() + s.half_width,
-                        s.center.y() - s.half_height, s.center.y() + s.half_height},
-                       s.center.z(),
-                       s.center.z()});
+    extents.push_back(
+        {{ObjectType::kSign, i, s.center.x() - s.half_width, s.center.x() + s.half_width,
+          s.center.y() - s.half_height, s.center.y() + s.half_height},
+         s.center.z(),
+         s.center.z()});
   }
   if (extents.empty()) return;
   double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
@@ -66,11 +70,14 @@ Scene::Scene(StreetLayout layout) : layout_(std::move(layout)) {
     z_max = std::max(z_max, e.z1);
   }
   bin_z0_ = z_min - 1e-6;
-  const int num_bins = std::max(1, static_cast<int>(std::ceil((z_max - bin_z0_ + 1e-6) / bin_size_)));
+  const int num_bins =
+      std::max(1, static_cast<int>(std::ceil((z_max - bin_z0_ + 1e-6) / bin_size_)));
   bins_.assign(num_bins, {});
   for (const Extent& e : extents) {
-    const int b0 = std::clamp(static_cast<int>(std::floor((e.z0 - bin_z0_) / bin_size_)), 0, num_bins - 1);
-    const int b1 = std::clamp(static_cast<int>(std::floor((e.z1 - bin_z0_) / bin_size_)), 0, num_bins - 1);
+    const int b0 =
+        std::clamp(static_cast<int>(std::floor((e.z0 - bin_z0_) / bin_size_)), 0, num_bins - 1);
+    const int b1 =
+        std::clamp(static_cast<int>(std::floor((e.z1 - bin_z0_) / bin_size_)), 0, num_bins - 1);
     for (int b = b0; b <= b1; ++b) bins_[b].push_back(e.ref);
   }
 }
@@ -130,8 +137,8 @@ bool Scene::Intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
       const double boundary = bin_z0_ + (bin + (step > 0 ? 1 : 0)) * bin_size_;
       t_exit = (boundary - o.z()) * inv.z();
     }
-    // The ray's x and y extent inside this slab (up to the best hit so far): objects outside it are skipped
-    // without an intersection test (most rays pass far from most objects).
+    // The ray's x and y extent inside this slab (up to the best hit so far): objects outside it are
+    // skipped without an intersection test (most rays pass far from most objects).
     const double t0 = t_bin_enter, t1 = std::min({t_exit, best, kFar});
     const double xa = o.x() + t0 * d.x(), xb = o.x() + t1 * d.x();
     const double ya = o.y() + t0 * d.y(), yb = o.y() + t1 * d.y();
@@ -153,8 +160,9 @@ bool Scene::Intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
   return found;
 }
 
-bool Scene::IntersectObject(const ObjectRef& ref, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                            const Eigen::Vector3d& inv, double t_max, SurfaceHit* hit) const {
+bool Scene::IntersectObject(const ObjectRef& ref, const Eigen::Vector3d& o,
+                            const Eigen::Vector3d& d, const Eigen::Vector3d& inv, double t_max,
+                            SurfaceHit* hit) const {
   switch (ref.type) {
     case ObjectType::kBuilding: {
       const Building& b = layout_.buildings[ref.index];
@@ -182,11 +190,13 @@ bool Scene::IntersectObject(const ObjectRef& ref, const Eigen::Vector3d& o, cons
       hit->normal = Eigen::Vector3d::Zero();
       hit->normal[axis] = sign;
       const Eigen::Vector3d& p = hit->point;
-      hit->uv = axis == 0 ? Eigen::Vector2d(p.z(), p.y())
-                          : (axis == 2 ? Eigen::Vector2d(p.x(), p.y()) : Eigen::Vector2d(p.x(), p.z()));
+      hit->uv = axis == 0
+                    ? Eigen::Vector2d(p.z(), p.y())
+                    : (axis == 2 ? Eigen::Vector2d(p.x(), p.y()) : Eigen::Vector2d(p.x(), p.z()));
       const bool front = axis == b.front_axis && sign == b.front_sign;
       hit->face = front ? 0 : 1;
-      hit->label = front && b.front_material == Material::kWhite ? Label::kWallTextureless : Label::kFacade;
+      hit->label =
+          front && b.front_material == Material::kWhite ? Label::kWallTextureless : Label::kFacade;
       hit->kind = SurfaceHit::Kind::kBuilding;
       hit->index = ref.index;
       return true;
@@ -208,9 +218,11 @@ bool Scene::IntersectObject(const ObjectRef& ref, const Eigen::Vector3d& o, cons
             best = t;
             found = true;
             hit->point = o + t * d;
-            hit->normal = Eigen::Vector3d(hit->point.x() - pole.x, 0, hit->point.z() - pole.z) / pole.radius;
+            hit->normal =
+                Eigen::Vector3d(hit->point.x() - pole.x, 0, hit->point.z() - pole.z) / pole.radius;
             hit->normal.normalize();
-            hit->uv = Eigen::Vector2d(std::atan2(hit->normal.z(), hit->normal.x()) * pole.radius, y);
+            hit->uv =
+                Eigen::Vector2d(std::atan2(hit->normal.z(), hit->normal.x()) * pole.radius, y);
             hit->face = 0;
           }
         }

@@ -21,7 +21,11 @@ namespace {
 void MakeDirectory(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw InputError(dir.string(), "cannot create the folder: " + ec.message());
+  if (ec || !fs::is_directory(dir)) {
+    throw InputError(dir.string(),
+                     "cannot create the folder: " +
+                         (ec ? ec.message() : std::string("a file of that name exists")));
+  }
 }
 
 std::string WithExtension(const std::string& name, const std::string& extension) {
@@ -75,14 +79,16 @@ io::ColmapModel KeypointModel(const SyntheticStreet& street) {
   return model;
 }
 
-void WriteStreet(const std::string& dir, const SyntheticStreet& street, const StreetWriteOptions& options) {
+void WriteStreet(const std::string& dir, const SyntheticStreet& street,
+                 const StreetWriteOptions& options) {
   const Sequence& seq = street.sequence;
   const size_t n = seq.frames.size();
-  if ((options.depth && street.depth.size() != n) || (options.normals && street.normal.size() != n) ||
+  if ((options.depth && street.depth.size() != n) ||
+      (options.normals && street.normal.size() != n) ||
       (options.labels && street.labels.size() != n)) {
-    throw InputError(dir, StrCat("the street has ", n, " frames but ", street.depth.size(), " depth, ",
-                                 street.normal.size(), " normal and ", street.labels.size(),
-                                 " label maps"));
+    throw InputError(
+        dir, StrCat("the street has ", n, " frames but ", street.depth.size(), " depth, ",
+                    street.normal.size(), " normal and ", street.labels.size(), " label maps"));
   }
   MakeDirectory(dir);
   io::WriteKittiOdometry(dir, seq);
@@ -149,7 +155,8 @@ StreetSummary Summarize(const SyntheticStreet& street) {
     s.min_depth = min_depth;
     s.max_depth = max_depth;
   }
-  for (int l = 0; l < kNumLabels; ++l) s.label_fraction[l] = pixels ? double(counts[l]) / pixels : 0.0;
+  for (int l = 0; l < kNumLabels; ++l)
+    s.label_fraction[l] = pixels ? double(counts[l]) / pixels : 0.0;
   s.textureless_fraction = s.label_fraction[static_cast<int>(Label::kRoadTextureless)] +
                            s.label_fraction[static_cast<int>(Label::kWallTextureless)];
   return s;

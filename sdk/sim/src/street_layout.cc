@@ -1,4 +1,5 @@
-// The random street: buildings, poles and signs along both sides of a straight road, drawn from options.seed.
+// The random street: buildings, poles and signs along both sides of a straight road, drawn from
+// options.seed.
 #include <algorithm>
 #include <cmath>
 
@@ -10,14 +11,17 @@
 namespace urbanmvs::sim {
 namespace {
 
-// Where the street starts behind the first camera: far enough that the LiDAR's rear half sees buildings.
+// Where the street starts behind the first camera: far enough that the LiDAR's rear half sees
+// buildings.
 constexpr double kStreetStartBehind = 60.0;
 constexpr double kEndWallThickness = 10.0;
 constexpr double kPoleFromRoadEdge = 0.6;
 
 Eigen::Vector3f FrontTint(Material material, internal::Rng& rng) {
-  static const float kBrick[][3] = {{0.75f, 0.45f, 0.35f}, {0.7f, 0.5f, 0.4f}, {0.62f, 0.42f, 0.38f}};
-  static const float kPlaster[][3] = {{0.95f, 0.9f, 0.8f}, {0.85f, 0.9f, 0.95f}, {0.95f, 0.85f, 0.75f}};
+  static const float kBrick[][3] = {
+      {0.75f, 0.45f, 0.35f}, {0.7f, 0.5f, 0.4f}, {0.62f, 0.42f, 0.38f}};
+  static const float kPlaster[][3] = {
+      {0.95f, 0.9f, 0.8f}, {0.85f, 0.9f, 0.95f}, {0.95f, 0.85f, 0.75f}};
   const int i = rng.Index(3);
   switch (material) {
     case Material::kBrick:
@@ -58,8 +62,8 @@ StreetLayout MakeStreetLayout(const SyntheticStreetOptions& options) {
 
   uint32_t texture_id = 0;
   for (int side : {-1, 1}) {
-    const double line_x =
-        side > 0 ? layout.road_x_max + options.sidewalk_width : layout.road_x_min - options.sidewalk_width;
+    const double line_x = side > 0 ? layout.road_x_max + options.sidewalk_width
+                                   : layout.road_x_min - options.sidewalk_width;
     double z = z_begin - rng.Uniform(0.0, 5.0);
     while (z < z_end) {
       const double length = rng.Uniform(options.min_building_length, options.max_building_length);
@@ -69,7 +73,8 @@ StreetLayout MakeStreetLayout(const SyntheticStreetOptions& options) {
       Building b;
       const double front = line_x + side * setback;
       b.min = Eigen::Vector3d(side > 0 ? front : front - depth, layout.road_y - height, z);
-      b.max = Eigen::Vector3d(side > 0 ? front + depth : front, layout.road_y, std::min(z + length, z_end));
+      b.max = Eigen::Vector3d(side > 0 ? front + depth : front, layout.road_y,
+                              std::min(z + length, z_end));
       b.front_axis = 0;
       b.front_sign = -side;  // the front faces the street
       b.front_material = RandomFrontMaterial(rng);
@@ -81,14 +86,16 @@ StreetLayout MakeStreetLayout(const SyntheticStreetOptions& options) {
     }
   }
   if (options.textureless_wall) {
-    // The left building covering textureless_wall_z (or the nearest one) becomes a plain white wall.
+    // The left building covering textureless_wall_z (or the nearest one) becomes a plain white
+    // wall.
     int best = -1;
     double best_distance = 0;
     for (int i = 0; i < static_cast<int>(layout.buildings.size()); ++i) {
       const Building& b = layout.buildings[i];
       if (b.front_sign != 1) continue;  // left side: front faces +x
       const double zc = options.textureless_wall_z;
-      const double distance = zc < b.min.z() ? b.min.z() - zc : (zc > b.max.z() ? zc - b.max.z() : 0.0);
+      const double distance =
+          zc < b.min.z() ? b.min.z() - zc : (zc > b.max.z() ? zc - b.max.z() : 0.0);
       if (best < 0 || distance < best_distance) {
         best = i;
         best_distance = distance;
@@ -129,7 +136,8 @@ StreetLayout MakeStreetLayout(const SyntheticStreetOptions& options) {
       if (rng.Bernoulli(options.sign_fraction)) {
         Sign sign;
         sign.half_width = sign.half_height = rng.Uniform(0.3, 0.4);
-        const double centre_height = std::min(height - sign.half_height - 0.1, rng.Uniform(2.3, 2.8));
+        const double centre_height =
+            std::min(height - sign.half_height - 0.1, rng.Uniform(2.3, 2.8));
         sign.center = Eigen::Vector3d(x, layout.road_y - centre_height, z - pole.radius - 0.02);
         sign.texture_id = sign_id++;
         layout.signs.push_back(sign);

@@ -1,4 +1,5 @@
-// The synthetic street sequence: rig, trajectory, and the rendering of every frame, scan and keypoint.
+// The synthetic street sequence: rig, trajectory, and the rendering of every frame, scan and
+// keypoint.
 #include "urbanmvs/sim/synthetic_street.h"
 
 #include <cmath>
@@ -22,8 +23,9 @@ std::string FrameName(int index) {
 }  // namespace
 
 PinholeCamera StreetCamera(const SyntheticStreetOptions& options) {
-  // One scale for both focal lengths keeps the pixels square (fx = fy as in KITTI) and the horizontal field
-  // of view exact; the principal point keeps its relative position (pixel-centre aware, as Resized()).
+  // One scale for both focal lengths keeps the pixels square (fx = fy as in KITTI) and the
+  // horizontal field of view exact; the principal point keeps its relative position (pixel-centre
+  // aware, as Resized()).
   const double sx = static_cast<double>(options.width) / kReferenceWidth;
   const double sy = static_cast<double>(options.height) / kReferenceHeight;
   PinholeCamera camera;
@@ -42,8 +44,8 @@ Pose StreetPose(const SyntheticStreetOptions& options, int frame) {
   Pose pose = Pose::Identity();
   // Yaw about the down axis (y): positive turns the optical axis (+z) towards +x (right).
   pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  pose.translation() =
-      Eigen::Vector3d(options.lateral_amplitude * std::sin(phase), 0.0, frame * options.frame_spacing);
+  pose.translation() = Eigen::Vector3d(options.lateral_amplitude * std::sin(phase), 0.0,
+                                       frame * options.frame_spacing);
   return pose;
 }
 
@@ -55,7 +57,8 @@ Pose StreetRightFromLeft(const SyntheticStreetOptions& options) {
 
 Pose StreetCameraFromLidar(const SyntheticStreetOptions& options) {
   Pose T_camera_lidar = Pose::Identity();
-  // Columns: the LiDAR's x (forward), y (left), z (up) in the camera frame (x right, y down, z forward).
+  // Columns: the LiDAR's x (forward), y (left), z (up) in the camera frame (x right, y down, z
+  // forward).
   Eigen::Matrix3d R;
   R << 0, -1, 0,  //
       0, 0, -1,   //

@@ -8,8 +8,8 @@
 namespace urbanmvs::sim::internal {
 namespace {
 
-// A cheap 32-bit integer hash of a lattice point (the innermost loop of every texture): multiply-xorshift
-// rounds, good enough for noise and the same on every platform.
+// A cheap 32-bit integer hash of a lattice point (the innermost loop of every texture):
+// multiply-xorshift rounds, good enough for noise and the same on every platform.
 inline double LatticeValue(int64_t ix, int64_t iy, uint32_t seed) {
   uint32_t h = seed ^ (static_cast<uint32_t>(ix) * 0x27d4eb2dU);
   h ^= static_cast<uint32_t>(iy) * 0x165667b1U;

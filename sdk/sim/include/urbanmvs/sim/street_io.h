@@ -1,11 +1,11 @@
-// Writing a synthetic street to disk through the io layer, in the layout of the real KITTI samples, so every
-// reader and command that takes a KITTI odometry folder takes a synthetic street too:
-//   <dir>/calib.txt, poses/00.txt, times.txt, image_2/, image_3/, velodyne/   (io::WriteKittiOdometry)
-//   <dir>/depth_gt/NNNNNN.png    exact ground-truth depth, KITTI 16-bit PNG (depth * 256, 0 = sky)
-//   <dir>/normal_gt/NNNNNN.pfm   unit normals in the camera frame (3-channel PFM), if asked for
-//   <dir>/labels_gt/NNNNNN.png   Label value per pixel (8-bit, 0 = sky ... 6 = sign)
-//   <dir>/colmap_sparse/         the keypoints as a COLMAP text model (cameras.txt, images.txt,
-//                                points3D.txt; world = frame 0's camera, image names = image_2 names)
+// Writing a synthetic street to disk through the io layer, in the layout of the real KITTI
+// samples, so every reader and command that takes a KITTI odometry folder takes a street too:
+//  - calib.txt, poses/00.txt, times.txt, image_2/, image_3/, velodyne/ (io::WriteKittiOdometry);
+//  - depth_gt/NNNNNN.png: the exact depth as a KITTI 16-bit PNG (depth * 256, 0 = sky);
+//  - normal_gt/NNNNNN.pfm: unit normals in the camera frame (3-channel PFM), if asked for;
+//  - labels_gt/NNNNNN.png: the Label of each pixel (8-bit, 0 = sky ... 6 = sign);
+//  - colmap_sparse/: the keypoints as a COLMAP text model (world = frame 0's camera, image names =
+//    the image_2 names), like the real samples' SLAM stand-in.
 #pragma once
 
 #include <array>
@@ -25,14 +25,14 @@ struct StreetWriteOptions {
   bool keypoints = true;  // colmap_sparse/ (when the street has keypoints)
 };
 
-// Writes `street` into `dir` (created if missing; io::WriteKittiOdometry refuses a folder holding another,
-// longer sequence). Every file is written atomically. Throws InputError naming the file on failure.
+// Writes `street` into `dir` (created if missing; io::WriteKittiOdometry refuses a folder that
+// holds a longer sequence). Every file is written atomically. Throws InputError naming the file.
 void WriteStreet(const std::string& dir, const SyntheticStreet& street,
                  const StreetWriteOptions& options = {});
 
-// The keypoints as a COLMAP sparse model: one PINHOLE camera, one image per frame with its pose and its
-// observations (COLMAP pixel convention: +0.5), one 3D point per keypoint (the noisy position, the colour of
-// its anchor pixel, the mean reprojection error of its track).
+// The keypoints as a COLMAP sparse model: one PINHOLE camera, one image per frame with its pose
+// and observations (COLMAP pixel convention: +0.5), one 3D point per keypoint (the noisy position,
+// the colour of its anchor pixel, the mean reprojection error of its track).
 io::ColmapModel KeypointModel(const SyntheticStreet& street);
 
 // What a generated street holds, for `urbanmvs simulate` and logs.
@@ -44,9 +44,10 @@ struct StreetSummary {
   double mean_points_per_scan = 0;
   size_t num_keypoints = 0;
   size_t num_outlier_keypoints = 0;
-  double mean_observations = 0;  // frames per keypoint
+  double mean_observations = 0;         // frames per keypoint
   double min_depth = 0, max_depth = 0;  // metres, over pixels with ground truth
-  // Fraction of all pixels of all frames with each Label; textureless = road_textureless + wall_textureless.
+  // Fraction of all pixels of all frames with each Label; textureless: road_textureless and
+  // wall_textureless together.
   std::array<double, kNumLabels> label_fraction{};
   double textureless_fraction = 0;
 };
