@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "street_fixture.h"
+#include "urbanmvs/core/error.h"
 #include "urbanmvs/sim/synthetic_street.h"
 
 namespace urbanmvs::sim {
@@ -189,6 +190,21 @@ TEST(Keypoints, NoneWhenDisabled) {
   const auto few = DetectKeypoints(o, street.scene, street.sequence, street.depth);
   EXPECT_LE(few.size(), 20u * street.sequence.size());
   EXPECT_GE(few.size(), 15u * street.sequence.size());
+}
+
+TEST(Keypoints, MismatchedInputIsAnError) {
+  const SyntheticStreet& street = SmallStreet();
+  std::vector<ImageF> depth = street.depth;
+  depth.pop_back();
+  try {
+    DetectKeypoints(street.options, street.scene, street.sequence, depth);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.problem(), "9 depth maps for 10 frames");
+  }
+  depth = street.depth;
+  depth[4] = ImageF(10, 10);
+  EXPECT_THROW(DetectKeypoints(street.options, street.scene, street.sequence, depth), InputError);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "random.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
 #include "urbanmvs/core/parallel.h"
 #include "urbanmvs/sim/synthetic_street.h"
 
@@ -62,6 +64,18 @@ std::vector<SimKeypoint> DetectKeypoints(const SyntheticStreetOptions& options, 
                                          const std::vector<ImageF>& depth) {
   const int num_frames = sequence.size();
   if (options.keypoints_per_frame <= 0 || num_frames == 0) return {};
+  if (static_cast<int>(depth.size()) != num_frames) {
+    throw InputError("DetectKeypoints",
+                     StrCat(depth.size(), " depth maps for ", num_frames, " frames"));
+  }
+  for (int k = 0; k < num_frames; ++k) {
+    const Frame& frame = sequence.frames[k];
+    if (frame.image.empty() || !frame.image.SameShape(frame.camera.width, frame.camera.height) ||
+        !depth[k].SameShape(frame.image)) {
+      throw InputError("DetectKeypoints",
+                       StrCat("frame ", k, ": image, camera and depth map differ in size"));
+    }
+  }
   std::vector<std::vector<SimKeypoint>> per_frame(num_frames);
   ParallelFor(0, num_frames, [&](int k) {
     const Frame& frame = sequence.frames[k];

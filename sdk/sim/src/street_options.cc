@@ -32,8 +32,8 @@ bool SyntheticStreetOptions::Check(std::string* error) const {
                         "must be finite and > 0");
   URBANMVS_CHECK_OPTION(camera_height >= 0.5 && camera_height <= 5, camera_height,
                         "must be in [0.5, 5]");
-  URBANMVS_CHECK_OPTION(lateral_amplitude >= 0 && lateral_amplitude <= 2, lateral_amplitude,
-                        "must be in [0, 2]");
+  URBANMVS_CHECK_OPTION(lateral_amplitude >= 0 && lateral_amplitude <= 1, lateral_amplitude,
+                        "must be in [0, 1]");
   URBANMVS_CHECK_OPTION(yaw_amplitude >= 0 && yaw_amplitude <= 10, yaw_amplitude,
                         "must be in [0, 10]");
   URBANMVS_CHECK_OPTION(std::isfinite(motion_period) && motion_period > 0, motion_period,

@@ -45,7 +45,7 @@ struct SyntheticStreetOptions {
   // Optional weave: x_k = lateral_amplitude * sin(2 pi k / motion_period) and
   // yaw_k = yaw_amplitude * cos(2 pi k / motion_period) (about the down axis; positive turns the
   // optical axis to the right).
-  double lateral_amplitude = 0.0;  // metres, in [0, 2]
+  double lateral_amplitude = 0.0;  // metres, in [0, 1] (the car stays in its lane)
   double yaw_amplitude = 0.0;      // degrees, in [0, 10]
   double motion_period = 20.0;     // frames, > 0
   // The second camera of the stereo rig (Sequence::right_frames), stereo_baseline to the right.
