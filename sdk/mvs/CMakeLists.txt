@@ -3,8 +3,8 @@
 set(mvs_sources
   src/frame_view_builder.cc src/patch_match.cc src/patch_match_options.cc src/planar_prior.cc
   src/schedule.cc src/source_views.cc src/cpu/cpu_backend.cc)
-if(URBANMVS_HAVE_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cuda/cuda_backend.cu)
-  list(APPEND mvs_sources src/cuda/cuda_backend.cu)
+if(URBANMVS_HAVE_CUDA)
+  list(APPEND mvs_sources src/cuda/cuda_backend.cc src/cuda/patch_match_kernels.cu)
 else()
   list(APPEND mvs_sources src/cuda_unavailable.cc)
 endif()

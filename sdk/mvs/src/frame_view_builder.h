@@ -11,6 +11,7 @@ namespace urbanmvs::mvs::internal {
 
 struct SourceParts {
   const uint8_t* image = nullptr;
+  int pitch = 0;  // bytes per image row
   const uint8_t* mask = nullptr;
   const float* depth = nullptr;
   unsigned long long texture = 0;
@@ -18,6 +19,7 @@ struct SourceParts {
 
 struct FrameViewParts {
   const uint8_t* ref_image = nullptr;
+  int ref_pitch = 0;  // bytes per image row
   const uint8_t* ref_mask = nullptr;
   unsigned long long ref_texture = 0;
   std::vector<SourceParts> sources;  // in task.sources order

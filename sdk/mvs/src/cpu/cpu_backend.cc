@@ -46,7 +46,7 @@ class CpuBackend final : public Backend {
     CpuLevel& level = Allocate(task);
     const impl::FrameView view = View(task, level, -1);
     ForEachPixel(task, [&](int x, int y) { impl::InitializePixel(view, seeds, x, y, step); });
-    ForEachPixel(task, [&](int x, int y) { impl::InitializeCost(view, x, y); });
+    InitializeCosts(task, view);
   }
 
   void Upsample(const LevelTask& task, const impl::UpsampleParams& params) override {
@@ -60,7 +60,7 @@ class CpuBackend final : public Backend {
     ForEachPixel(task, [&](int x, int y) {
       fine.planes[y * task.K.width + x] = impl::UpsamplePixel(view, p, x, y);
     });
-    ForEachPixel(task, [&](int x, int y) { impl::InitializeCost(view, x, y); });
+    InitializeCosts(task, view);
     fine.upsampled = fine.planes;
     fine.upsampled_costs = fine.costs;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -82,7 +82,14 @@ class CpuBackend final : public Backend {
         ParallelFor(
             0, task.K.height,
             [&](int y) {
-              for (int x = (y + color) & 1; x < task.K.width; x += 2) impl::UpdatePixel(view, p, x, y);
+              impl::RefPatch patch;
+              for (int x = (y + color) & 1; x < task.K.width; x += 2) {
+                if (view.num_sources <= 4) {
+                  impl::UpdatePixel<4>(view, p, x, y, patch);
+                } else {
+                  impl::UpdatePixel<impl::kMaxSources>(view, p, x, y, patch);
+                }
+              }
             },
             num_threads_);
       }
@@ -128,7 +135,7 @@ class CpuBackend final : public Backend {
     level.priors = priors;
     const impl::FrameView view = View(task, level, -1);
     ForEachPixel(task, [&](int x, int y) {
-      if (impl::AdoptPrior(view, x, y, adopt_threshold)) impl::InitializeCost(view, x, y);
+      if (impl::AdoptPrior(view, x, y, adopt_threshold)) InitializeCost(view, x, y);
     });
   }
 
@@ -163,7 +170,7 @@ class CpuBackend final : public Backend {
     CpuLevel& level = Level(task);
     FromMaps(maps, level.planes.data());
     const impl::FrameView view = View(task, level, -1);
-    ForEachPixel(task, [&](int x, int y) { impl::InitializeCost(view, x, y); });
+    InitializeCosts(task, view);
   }
 
   void Refine(const LevelTask& task, LevelRefiner& refiner) override {
@@ -185,6 +192,19 @@ class CpuBackend final : public Backend {
   void Synchronize(const LevelTask&) override {}
 
  private:
+  static void InitializeCost(const impl::FrameView& view, int x, int y) {
+    impl::RefPatch patch;
+    if (view.num_sources <= 4) {
+      impl::InitializeCost<4>(view, x, y, patch);
+    } else {
+      impl::InitializeCost<impl::kMaxSources>(view, x, y, patch);
+    }
+  }
+
+  void InitializeCosts(const LevelTask& task, const impl::FrameView& view) {
+    ForEachPixel(task, [&](int x, int y) { InitializeCost(view, x, y); });
+  }
+
   template <typename Fn>
   void ForEachPixel(const LevelTask& task, Fn&& fn) {
     ParallelFor(0, task.K.height, [&](int y) {
@@ -224,6 +244,7 @@ class CpuBackend final : public Backend {
     FrameViewParts parts;
     const CpuFrame& ref = frames_.at(task.frame);
     parts.ref_image = ref.pyramid.at(task.level).data();
+    parts.ref_pitch = task.K.width;
     parts.ref_mask = task.level < static_cast<int>(ref.masks.size()) && !ref.masks[task.level].empty()
                          ? ref.masks[task.level].data()
                          : nullptr;
@@ -231,6 +252,7 @@ class CpuBackend final : public Backend {
       const CpuFrame& src = frames_.at(s.frame);
       SourceParts sp;
       sp.image = src.pyramid.at(task.level).data();
+      sp.pitch = s.K.width;
       sp.mask = task.level < static_cast<int>(src.masks.size()) && !src.masks[task.level].empty()
                     ? src.masks[task.level].data()
                     : nullptr;

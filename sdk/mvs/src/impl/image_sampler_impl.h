@@ -13,18 +13,19 @@
 namespace urbanmvs::mvs::impl {
 
 struct ImageSampler {
-  const uint8_t* data = nullptr;  // row-major, `width` bytes per row (host or device memory)
+  const uint8_t* data = nullptr;  // row-major, `pitch` bytes per row (host or device memory)
   int width = 0;
   int height = 0;
-  unsigned long long texture = 0;  // cudaTextureObject_t of the same image on the device (0 on the CPU)
+  int pitch = 0;
+  unsigned long long texture = 0;  // cudaTextureObject_t over the same memory on the device (CPU: 0)
 
   UMVS_HD float At(int x, int y) const {
     x = x < 0 ? 0 : (x >= width ? width - 1 : x);
     y = y < 0 ? 0 : (y >= height ? height - 1 : y);
 #if defined(__CUDA_ARCH__)
-    return static_cast<float>(__ldg(data + y * width + x));
+    return static_cast<float>(__ldg(data + y * pitch + x));
 #else
-    return static_cast<float>(data[y * width + x]);
+    return static_cast<float>(data[y * pitch + x]);
 #endif
   }
 

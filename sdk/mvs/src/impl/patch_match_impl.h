@@ -152,17 +152,35 @@ UMVS_HD Vec3f PerturbNormal(Vec3f n, Vec3f ray, float max_angle, hd::RandomStrea
 // ---------------------------------------------------------------------------------------------------
 
 // The reference side of the matching window, computed once per pixel update: bilateral weights w_k, the
-// weighted-centred intensities w_k * (r_k - mean), and the weighted variance.
+// weighted-centred intensities w_k * (r_k - mean), and the weighted variance. Two storages with one
+// interface: RefPatch (local arrays: the CPU) and StridedRefPatch (shared memory, one column per thread, so a
+// warp's accesses hit distinct banks: the CUDA kernels).
 struct RefPatch {
-  float w[kPatchSamples];
-  float wr[kPatchSamples];
+  float w_[kPatchSamples];
+  float wr_[kPatchSamples];
   float sum_w;
   float var;
+  UMVS_HD float w(int k) const { return w_[k]; }
+  UMVS_HD float wr(int k) const { return wr_[k]; }
+  UMVS_HD void set_w(int k, float v) { w_[k] = v; }
+  UMVS_HD void set_wr(int k, float v) { wr_[k] = v; }
+};
+
+struct StridedRefPatch {
+  float* base;  // w(k) at base[k * stride], wr(k) at base[(kPatchSamples + k) * stride]
+  int stride;
+  float sum_w;
+  float var;
+  UMVS_HD float w(int k) const { return base[k * stride]; }
+  UMVS_HD float wr(int k) const { return base[(kPatchSamples + k) * stride]; }
+  UMVS_HD void set_w(int k, float v) { base[k * stride] = v; }
+  UMVS_HD void set_wr(int k, float v) { base[(kPatchSamples + k) * stride] = v; }
 };
 
 UMVS_HD float PatchOffset(int i) { return static_cast<float>(-kPatchRadius + kPatchStep * i); }
 
-UMVS_HD void BuildRefPatch(const FrameView& f, int x, int y, RefPatch& p) {
+template <class Patch>
+UMVS_HD void BuildRefPatch(const FrameView& f, int x, int y, Patch& p) {
   const float center = f.ref.At(x, y);
   const float inv_s = 1.f / (2.f * f.cost.sigma_spatial * f.cost.sigma_spatial);
   const float inv_c = 1.f / (2.f * f.cost.sigma_color * f.cost.sigma_color);
@@ -176,8 +194,8 @@ UMVS_HD void BuildRefPatch(const FrameView& f, int x, int y, RefPatch& p) {
     const float r = f.ref.At(x + dx, y + dy);
     const float dist = sqrtf(static_cast<float>(dx * dx + dy * dy));
     const float w = expf(-dist * inv_s - fabsf(r - center) * inv_c);
-    p.w[k] = w;
-    p.wr[k] = r;
+    p.set_w(k, w);
+    p.set_wr(k, r);
     sw += w;
     swr += w * r;
     swrr += w * r * r;
@@ -186,7 +204,7 @@ UMVS_HD void BuildRefPatch(const FrameView& f, int x, int y, RefPatch& p) {
 #if defined(__CUDA_ARCH__)
 #pragma unroll
 #endif
-  for (int k = 0; k < kPatchSamples; ++k) p.wr[k] = p.w[k] * (p.wr[k] - mean);
+  for (int k = 0; k < kPatchSamples; ++k) p.set_wr(k, p.w(k) * (p.wr(k) - mean));
   p.sum_w = sw;
   p.var = swrr / sw - mean * mean;
 }
@@ -194,7 +212,8 @@ UMVS_HD void BuildRefPatch(const FrameView& f, int x, int y, RefPatch& p) {
 // 1 - NCC of the reference window at (x, y) against source view `s` under hypothesis `plane`.
 // kMaxCost if the centre projects behind the source camera, outside its image or into its mask, or if either
 // window has (almost) no variance.
-UMVS_HD float MatchingCost(const FrameView& f, const RefPatch& ref, const SourceView& s, int x, int y,
+template <class Patch>
+UMVS_HD float MatchingCost(const FrameView& f, const Patch& ref, const SourceView& s, int x, int y,
                            const Plane& plane) {
   if (ref.var < f.cost.min_variance) return kMaxCost;
   // Plane n^T X + delta = 0 through X_p = depth * ray_p; H = A - b c^T / delta with c = K0^-T n.
@@ -234,10 +253,10 @@ UMVS_HD float MatchingCost(const FrameView& f, const RefPatch& ref, const Source
     const float pz = center.z + dx * H.m[6] + dy * H.m[7];
     const float inv_z = 1.f / pz;
     const float v = s.image.Bilinear(px * inv_z, py * inv_z);
-    const float wv = ref.w[k] * v;
+    const float wv = ref.w(k) * v;
     sws += wv;
     swss += wv * v;
-    swrs += ref.wr[k] * v;
+    swrs += ref.wr(k) * v;
   }
   const float mean = sws / ref.sum_w;
   const float var = swss / ref.sum_w - mean * mean;
@@ -309,18 +328,27 @@ UMVS_HD float ConsistencyTerm(const FrameView& f, int x, int y, const Plane& h) 
 // Scoring of hypotheses
 // ---------------------------------------------------------------------------------------------------
 
-// The per-view photometric costs of one hypothesis.
-UMVS_HD void ViewCosts(const FrameView& f, const RefPatch& ref, int x, int y, const Plane& h,
+// The per-view photometric costs of one hypothesis. kViews >= f.num_sources is the compile-time bound of
+// the per-view loops (so that per-view arrays stay in registers on the GPU).
+template <int kViews, class Patch>
+UMVS_HD void ViewCosts(const FrameView& f, const Patch& ref, int x, int y, const Plane& h,
                        float* costs) {
   const bool valid = h.depth > 0.f && DepthInRange(f, h.depth);
-  for (int i = 0; i < kMaxSources; ++i) {
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+  for (int i = 0; i < kViews; ++i) {
     if (i < f.num_sources) costs[i] = valid ? MatchingCost(f, ref, f.src[i], x, y, h) : kMaxCost;
   }
 }
 
+template <int kViews>
 UMVS_HD float Aggregate(const FrameView& f, const float* costs, const float* weights, float sum_w) {
   float s = 0.f;
-  for (int i = 0; i < kMaxSources; ++i) {
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+  for (int i = 0; i < kViews; ++i) {
     if (i < f.num_sources) s += weights[i] * costs[i];
   }
   return s / sum_w;
@@ -329,13 +357,17 @@ UMVS_HD float Aggregate(const FrameView& f, const float* costs, const float* wei
 // The selection score (lower is better) of a hypothesis whose aggregated photometric cost is `photo`:
 // photometric only; or -log(exp(-c^2 / 0.18) (0.5 + exp(-dd^2 / 2 sd^2) exp(-da^2 / 2 sa^2))) with a
 // planar prior; or, in geometric passes, photo + sum_i w_i lambda_rep L_rep_i / sum w + lambda_cons L_cons.
+template <int kViews>
 UMVS_HD float Score(const FrameView& f, const PassParams& pass, int x, int y, const Plane& h,
                     float photo, const float* weights, float sum_w, const Plane* prior) {
   if (pass.geometric) {
     float s = photo;
     if (h.depth > 0.f && DepthInRange(f, h.depth)) {
       float rep = 0.f;
-      for (int i = 0; i < kMaxSources; ++i) {
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+      for (int i = 0; i < kViews; ++i) {
         if (i < f.num_sources && weights[i] > 0.f) {
           rep += weights[i] * ReprojectionTerm(f, f.src[i], x, y, h.depth, pass.tau);
         }
@@ -420,16 +452,22 @@ UMVS_HD Plane PropagatedPlane(const FrameView& f, int q, int x, int y) {
 // View selection (ACMH/ACMP multi-hypothesis joint view selection)
 // ---------------------------------------------------------------------------------------------------
 
+template <int kViews>
 UMVS_HD uint32_t SelectViews(const FrameView& f, const PassParams& pass, int x, int y,
-                             const float (*cand_costs)[kMaxSources], hd::RandomStream& rng,
+                             const float (*cand_costs)[kViews], hd::RandomStream& rng,
                              float* weights) {
   const float t = static_cast<float>(pass.iteration);
   const float good = f.cost.good_threshold * expf(-t * t / f.cost.good_decay);
   const int w = f.K0.width, h = f.K0.height;
-  float prob[kMaxSources];
+  float prob[kViews];
   float total = 0.f;
-  for (int i = 0; i < kMaxSources; ++i) {
-    if (i >= f.num_sources) break;
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+  for (int i = 0; i < kViews; ++i) {
+    prob[i] = 0.f;
+    weights[i] = 0.f;
+    if (i >= f.num_sources) continue;
     int n_good = 0, n_bad = 0;
     float sum_good = 0.f;
     for (int j = 0; j < kNumCandidates; ++j) {
@@ -457,7 +495,6 @@ UMVS_HD uint32_t SelectViews(const FrameView& f, const PassParams& pass, int x, 
     }
     prob[i] = score * prior;
     total += prob[i];
-    weights[i] = 0.f;
   }
   uint32_t mask = 0;
   if (!(total > 0.f)) {
@@ -466,18 +503,22 @@ UMVS_HD uint32_t SelectViews(const FrameView& f, const PassParams& pass, int x, 
     return 0u;
   }
   for (int s = 0; s < f.cost.num_view_samples; ++s) {
+    // Inverse-CDF draw; the last view of non-zero probability takes what rounding leaves over.
     float r = rng.Uniform() * total;
-    int pick = f.num_sources - 1;
-    for (int i = 0; i < f.num_sources; ++i) {
+    int pick = -1;
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+    for (int i = 0; i < kViews; ++i) {
+      if (prob[i] > 0.f && (pick < 0 || r >= 0.f)) pick = i;
       r -= prob[i];
-      if (r < 0.f) {
-        pick = i;
-        break;
-      }
     }
-    // A view of probability 0 is never picked (rounding can leave r >= 0 after the last view).
-    while (pick > 0 && prob[pick] <= 0.f) --pick;
-    weights[pick] += 1.f;
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+    for (int i = 0; i < kViews; ++i) {
+      if (i == pick) weights[i] += 1.f;
+    }
     mask |= 1u << pick;
   }
   return mask;
@@ -487,45 +528,48 @@ UMVS_HD uint32_t SelectViews(const FrameView& f, const PassParams& pass, int x, 
 // The update of one pixel in one checkerboard pass
 // ---------------------------------------------------------------------------------------------------
 
-UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int y) {
+template <int kViews, class Patch>
+UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int y, Patch& ref) {
   const int w = f.K0.width;
   const int idx = y * w + x;
   if (f.ref_mask != nullptr && f.ref_mask[idx] == 0) return;
-  RefPatch ref;
   BuildRefPatch(f, x, y, ref);
   hd::RandomStream rng(f.key0, f.key1, static_cast<uint32_t>(idx), pass.step);
 
   int cand[kNumCandidates];
   GatherCandidates(f, x, y, cand);
   Plane hyp[kNumCandidates];
-  float costs[kNumCandidates][kMaxSources];
+  float costs[kNumCandidates][kViews];
   for (int j = 0; j < kNumCandidates; ++j) {
     if (cand[j] >= 0) {
       hyp[j] = PropagatedPlane(f, cand[j], x, y);
     } else {
       hyp[j] = MakePlane(Vec3f{0.f, 0.f, -1.f}, 0.f);
     }
-    ViewCosts(f, ref, x, y, hyp[j], costs[j]);
+    ViewCosts<kViews>(f, ref, x, y, hyp[j], costs[j]);
   }
 
-  float weights[kMaxSources];
-  const uint32_t mask = SelectViews(f, pass, x, y, costs, rng, weights);
+  float weights[kViews];
+  const uint32_t mask = SelectViews<kViews>(f, pass, x, y, costs, rng, weights);
   float sum_w = 0.f;
-  for (int i = 0; i < f.num_sources; ++i) sum_w += weights[i];
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+  for (int i = 0; i < kViews; ++i) sum_w += weights[i];
   const Plane* prior = nullptr;
   if (pass.planar && f.priors != nullptr && f.priors[idx].depth > 0.f) prior = &f.priors[idx];
 
   // The current hypothesis, re-scored with this pass's view weights.
   Plane best = f.planes[idx];
-  float best_costs[kMaxSources];
-  ViewCosts(f, ref, x, y, best, best_costs);
-  float best_photo = Aggregate(f, best_costs, weights, sum_w);
-  float best_score = Score(f, pass, x, y, best, best_photo, weights, sum_w, prior);
+  float best_costs[kViews];
+  ViewCosts<kViews>(f, ref, x, y, best, best_costs);
+  float best_photo = Aggregate<kViews>(f, best_costs, weights, sum_w);
+  float best_score = Score<kViews>(f, pass, x, y, best, best_photo, weights, sum_w, prior);
 
   for (int j = 0; j < kNumCandidates; ++j) {
     if (cand[j] < 0) continue;
-    const float photo = Aggregate(f, costs[j], weights, sum_w);
-    const float score = Score(f, pass, x, y, hyp[j], photo, weights, sum_w, prior);
+    const float photo = Aggregate<kViews>(f, costs[j], weights, sum_w);
+    const float score = Score<kViews>(f, pass, x, y, hyp[j], photo, weights, sum_w, prior);
     if (score < best_score) {
       best_score = score;
       best_photo = photo;
@@ -555,10 +599,10 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
                                          MakePlane(n_pert, d_now), MakePlane(n_now, d_pert),
                                          MakePlane(n_rand, d_now)};
   for (int j = 0; j < kNumRefinements; ++j) {
-    float c[kMaxSources];
-    ViewCosts(f, ref, x, y, refine[j], c);
-    const float photo = Aggregate(f, c, weights, sum_w);
-    const float score = Score(f, pass, x, y, refine[j], photo, weights, sum_w, prior);
+    float c[kViews];
+    ViewCosts<kViews>(f, ref, x, y, refine[j], c);
+    const float photo = Aggregate<kViews>(f, c, weights, sum_w);
+    const float score = Score<kViews>(f, pass, x, y, refine[j], photo, weights, sum_w, prior);
     if (score < best_score) {
       best_score = score;
       best_photo = photo;
@@ -576,17 +620,17 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
 
 // The cost of the pixel's current hypothesis without a view-selection history: the mean of the best
 // ceil(K / 2) per-view costs, which also become the pixel's selected views.
-UMVS_HD void InitializeCost(const FrameView& f, int x, int y) {
+template <int kViews, class Patch>
+UMVS_HD void InitializeCost(const FrameView& f, int x, int y, Patch& ref) {
   const int idx = y * f.K0.width + x;
   if (f.ref_mask != nullptr && f.ref_mask[idx] == 0) {
     f.costs[idx] = kMaxCost;
     f.views[idx] = 0u;
     return;
   }
-  RefPatch ref;
   BuildRefPatch(f, x, y, ref);
-  float c[kMaxSources];
-  ViewCosts(f, ref, x, y, f.planes[idx], c);
+  float c[kViews];
+  ViewCosts<kViews>(f, ref, x, y, f.planes[idx], c);
   const int top = (f.num_sources + 1) / 2;
   uint32_t mask = 0;
   float sum = 0.f;

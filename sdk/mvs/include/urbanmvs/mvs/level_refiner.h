@@ -31,7 +31,8 @@ struct DeviceLevelMaps {
   float fx = 0, fy = 0, cx = 0, cy = 0;
   float* planes = nullptr;        // float4 per pixel: unit normal (camera frame), depth
   const float* costs = nullptr;
-  const uint8_t* image = nullptr;  // grey, width bytes per row
+  const uint8_t* image = nullptr;  // grey guide image, image_pitch bytes per row
+  int image_pitch = 0;
   float min_depth = 0, max_depth = 0;
   void* stream = nullptr;          // cudaStream_t the work must be queued on
 };
