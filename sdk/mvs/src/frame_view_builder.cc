@@ -42,6 +42,16 @@ PinholeCamera ToCamera(const hd::Intrinsics& k) {
   return c;
 }
 
+hd::Rigid ToRigid(const Pose& T) {
+  hd::Rigid r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.R.m[3 * i + j] = static_cast<float>(T.linear()(i, j));
+  }
+  r.t = {static_cast<float>(T.translation().x()), static_cast<float>(T.translation().y()),
+         static_cast<float>(T.translation().z())};
+  return r;
+}
+
 hd::Intrinsics ToIntrinsics(const PinholeCamera& c) {
   return {static_cast<float>(c.fx), static_cast<float>(c.fy), static_cast<float>(c.cx),
           static_cast<float>(c.cy), c.width, c.height};

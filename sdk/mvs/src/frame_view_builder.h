@@ -6,6 +6,7 @@
 
 #include "backend.h"
 #include "urbanmvs/core/camera.h"
+#include "urbanmvs/core/pose.h"
 
 namespace urbanmvs::mvs::internal {
 
@@ -41,6 +42,7 @@ inline float PerturbationScale(int iteration) {
 }
 
 PinholeCamera ToCamera(const hd::Intrinsics& k);
+hd::Rigid ToRigid(const Pose& T);
 hd::Intrinsics ToIntrinsics(const PinholeCamera& c);
 
 // Planes -> output maps: depth (0 where masked or outside [min_depth, max_depth]), normal, cost,

@@ -23,16 +23,6 @@ using internal::Stage;
 
 constexpr float kDegToRad = 3.14159265358979f / 180.f;
 
-hd::Rigid ToRigid(const Pose& T) {
-  hd::Rigid r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r.R.m[3 * i + j] = static_cast<float>(T.linear()(i, j));
-  }
-  r.t = {static_cast<float>(T.translation().x()), static_cast<float>(T.translation().y()),
-         static_cast<float>(T.translation().z())};
-  return r;
-}
-
 ImageU8 BinaryMask(const ImageU8& mask) {
   ImageU8 out(mask.width(), mask.height(), 1);
   for (size_t i = 0; i < out.size(); ++i) out.data()[i] = mask.data()[i] != 0;
@@ -110,15 +100,13 @@ struct PatchMatch::Impl {
     t.level = level;
     t.worker = worker;
     t.K = internal::ToIntrinsics(cameras[frame][level]);
-    const Pose T_ref_world = info[frame].T_world_camera.inverse();
     for (int s : plan.sources[frame]) {
       internal::SourceLink link;
       link.frame = s;
       link.K = internal::ToIntrinsics(cameras[s][level]);
-      link.T_src_ref = ToRigid(info[s].T_world_camera.inverse() * info[frame].T_world_camera);
+      link.T_src_ref = internal::ToRigid(info[s].T_world_camera.inverse() * info[frame].T_world_camera);
       t.sources.push_back(link);
     }
-    (void)T_ref_world;
     t.min_depth = static_cast<float>(options.min_depth);
     t.max_depth = static_cast<float>(options.max_depth);
     t.cost.sigma_spatial = options.sigma_spatial;

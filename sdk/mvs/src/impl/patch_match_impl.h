@@ -15,6 +15,7 @@
 #include "impl/image_sampler_impl.h"
 #include "urbanmvs/hd/hd.h"
 #include "urbanmvs/hd/philox.h"
+#include "urbanmvs/hd/reprojection.h"
 
 namespace urbanmvs::mvs::impl {
 
@@ -269,33 +270,10 @@ UMVS_HD float MatchingCost(const FrameView& f, const Patch& ref, const SourceVie
 // Geometric terms
 // ---------------------------------------------------------------------------------------------------
 
-// Forward-backward reprojection error (pixels) of the reference pixel (x, y) at `depth` through source view s,
-// whose own depth map is read at the (rounded) projection. -1 if the projection leaves the source image or
-// finds no depth there. Shared with fusion's and evaluation's multi-view checks.
-UMVS_HD float ReprojectionError(const Intrinsics& K0, const Intrinsics& Ks, const Rigid& T_src_ref,
-                                const float* src_depth, float x, float y, float depth,
-                                float* src_depth_out = nullptr) {
-  const Vec3f X0 = depth * hd::PixelRay(K0, x, y);
-  const Vec3f Xs = hd::Apply(T_src_ref, X0);
-  if (!(Xs.z > 0.f)) return -1.f;
-  const Vec2f ps = hd::ProjectPoint(Ks, Xs);
-  const int sx = static_cast<int>(floorf(ps.x + 0.5f)), sy = static_cast<int>(floorf(ps.y + 0.5f));
-  if (sx < 0 || sy < 0 || sx >= Ks.width || sy >= Ks.height) return -1.f;
-  const float ds = src_depth[sy * Ks.width + sx];
-  if (!(ds > 0.f)) return -1.f;
-  if (src_depth_out != nullptr) *src_depth_out = ds;
-  const Vec3f Xs2 = ds * hd::PixelRay(Ks, static_cast<float>(sx), static_cast<float>(sy));
-  const Vec3f X02 = hd::ApplyInverse(T_src_ref, Xs2);
-  if (!(X02.z > 0.f)) return -1.f;
-  const Vec2f p0 = hd::ProjectPoint(K0, X02);
-  const float ex = p0.x - x, ey = p0.y - y;
-  return sqrtf(ex * ex + ey * ey);
-}
-
 UMVS_HD float ReprojectionTerm(const FrameView& f, const SourceView& s, int x, int y, float depth,
                                float tau) {
   if (s.depth == nullptr) return tau;
-  const float e = ReprojectionError(f.K0, s.K, s.T_src_ref, s.depth, static_cast<float>(x),
+  const float e = hd::ReprojectionError(f.K0, s.K, s.T_src_ref, s.depth, static_cast<float>(x),
                                     static_cast<float>(y), depth);
   return e < 0.f ? tau : fminf(e, tau);
 }
@@ -338,7 +316,7 @@ UMVS_HD void ViewCosts(const FrameView& f, const Patch& ref, int x, int y, const
 #pragma unroll
 #endif
   for (int i = 0; i < kViews; ++i) {
-    if (i < f.num_sources) costs[i] = valid ? MatchingCost(f, ref, f.src[i], x, y, h) : kMaxCost;
+    costs[i] = valid && i < f.num_sources ? MatchingCost(f, ref, f.src[i], x, y, h) : kMaxCost;
   }
 }
 
