@@ -165,6 +165,13 @@ struct PatchMatch::Impl {
   }
 
   void RunStage(int frame, int stage_index, int worker, const SeedFunction& seed_fn) {
+    Timer stage_timer;
+    RunStageImpl(frame, stage_index, worker, seed_fn);
+    std::lock_guard<std::mutex> lock(stats_mutex);
+    stats.frame_seconds[frame] += stage_timer.Seconds();
+  }
+
+  void RunStageImpl(int frame, int stage_index, int worker, const SeedFunction& seed_fn) {
     const Stage& stage = plan.stages[stage_index];
     if (stage.kind == Stage::kLoad) {
       Timer timer;
@@ -328,6 +335,7 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
     m.info.push_back(std::move(f));
   }
   m.BuildPlan();
+  m.stats.frame_seconds.assign(n, 0.0);
 
   const int workers = m.options.backend == Backend::kCuda ? m.options.gpu_streams : 1;
   internal::StageScheduler::Callbacks cb;

@@ -35,6 +35,7 @@ struct PatchMatchStats {
   double refine = 0;
   double output = 0;       // download and conversion of the results
   double total = 0;        // wall clock of Run()
+  std::vector<double> frame_seconds;  // per frame: the sum of its own stage times
   int frames = 0;
   int skipped_frames = 0;  // frames without usable source views
 };

@@ -1,0 +1,11 @@
+# Benchmarks: programs, not tests. Each prints a table and writes JSON (--json PATH); results are recorded in
+# docs/BENCHMARKS.md with the card, the input and the date. Not registered with ctest.
+function(urbanmvs_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  urbanmvs_set_warnings(${name})
+endfunction()
+
+urbanmvs_add_benchmark(patch_match_benchmark SOURCES patch_match_benchmark.cc
+  DEPS urbanmvs::mvs urbanmvs::io urbanmvs::eval urbanmvs::gpu urbanmvs_cli_args)

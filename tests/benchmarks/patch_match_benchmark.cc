@@ -1,0 +1,183 @@
+// PatchMatch on KITTI odometry 04 under the BASELINES.md protocol: the full schedule (or any configured
+// subset) over a range of frames, timed per stage, scored against the frames' own LiDAR (dense and
+// mv-filtered). Prints a table and writes JSON.
+//
+//   patch_match_benchmark [--data DIR] [--frames A:B] [--backend cpu|cuda] [--downscale N]
+//                         [--config FILE] [--scales N] [--planar N] [--geom N] [--no-gc] [--json OUT]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "args.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/eval/depth_metrics.h"
+#include "urbanmvs/eval/lidar_ground_truth.h"
+#include "urbanmvs/eval/metrics_accumulator.h"
+#include "urbanmvs/eval/metrics_report.h"
+#include "urbanmvs/gpu/device.h"
+#include "urbanmvs/io/config.h"
+#include "urbanmvs/io/kitti_odometry.h"
+#include "urbanmvs/mvs/consistency_filter.h"
+#include "urbanmvs/mvs/patch_match.h"
+#include "urbanmvs/mvs/source_views.h"
+
+namespace fs = std::filesystem;
+using namespace urbanmvs;
+
+namespace {
+
+std::string DefaultDataRoot() {
+  if (const char* env = std::getenv("URBANMVS_DATA")) return env;
+  return "../shared/data";
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void Downscale(Sequence* seq, int times) {
+  for (int t = 0; t < times; ++t) {
+    for (Frame& f : seq->frames) {
+      f.image = Downsample2x(f.image);
+      f.camera = f.camera.Downsampled();
+      if (f.HasMask()) f.mask = Downsample2x(f.mask);
+    }
+  }
+}
+
+std::string MetricsJson(const eval::MetricsAccumulator& m) {
+  eval::EvalReportInfo info;
+  return eval::MetricsToJson(m, info);
+}
+
+int Run(int argc, char** argv) {
+  cli::Args args(argc, argv,
+                 {"data", "frames", "backend", "downscale", "config", "scales", "planar", "geom", "json",
+                  "streams", "sequence"},
+                 {"no-gc", "quiet"});
+  if (args.Help()) {
+    std::cout << "usage: patch_match_benchmark [--data DIR] [--sequence kitti_odometry_04] [--frames A:B]\n"
+                 "  [--backend cpu|cuda] [--downscale 0|1|2] [--config FILE] [--scales N] [--planar N]\n"
+                 "  [--geom N] [--no-gc] [--streams N] [--json OUT]\n";
+    return 0;
+  }
+  if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
+  const std::string dir =
+      (fs::path(args.Get("data", DefaultDataRoot())) / args.Get("sequence", "kitti_odometry_04")).string();
+  io::KittiOdometryOptions ko;
+  const auto range = args.GetRange("frames", {0, -1});
+  ko.first_frame = range.first;
+  ko.last_frame = range.second;
+  ko.grey = true;
+  ko.load_scans = true;
+  Sequence seq = io::ReadKittiOdometry(dir, ko);
+  const int downscale = args.GetInt("downscale", 0);
+  Downscale(&seq, downscale);
+
+  mvs::PatchMatchOptions options;
+  if (args.Has("config")) {
+    const io::Config config = io::Config::Load(args.Get("config"));
+    config.Read("patch_match", &options);
+  }
+  if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &options.backend)) {
+    throw cli::UsageError("--backend: expected cpu or cuda");
+  }
+  options.num_scales = args.GetInt("scales", options.num_scales);
+  options.num_planar_iterations = args.GetInt("planar", options.num_planar_iterations);
+  options.num_geom_iterations = args.GetInt("geom", options.num_geom_iterations);
+  options.gpu_streams = args.GetInt("streams", options.gpu_streams);
+  if (args.Has("no-gc")) options.depth_normal_consistency = false;
+
+  const std::string device = options.backend == mvs::Backend::kCuda ? gpu::DeviceDescription(0) : "CPU";
+  std::printf("PatchMatch benchmark: %s, %d frames of %dx%d, backend %s (%s)\n", dir.c_str(), seq.size(),
+              seq.frames[0].camera.width, seq.frames[0].camera.height, mvs::ToString(options.backend),
+              device.c_str());
+  std::printf("schedule: %d scales, N_photo %d, N_planar %d, N_geom %d, GC %s, K %d, depth %.2f-%.1f m\n",
+              options.num_scales, options.num_photo_iterations, options.num_planar_iterations,
+              options.num_geom_iterations, options.depth_normal_consistency ? "on" : "off",
+              options.num_sources, options.min_depth, options.max_depth);
+
+  mvs::PatchMatch pm(options);
+  std::vector<DepthNormalMaps> maps = pm.Run(seq);
+  const mvs::PatchMatchStats& st = pm.stats();
+
+  // Quality: BASELINES.md protocol.
+  eval::MetricsAccumulator dense, filtered;
+  std::vector<Pose> poses;
+  for (const Frame& f : seq.frames) poses.push_back(f.T_world_camera);
+  mvs::PatchMatchOptions baseline_sources = options;
+  baseline_sources.num_sources = 4;
+  const auto sources = mvs::SelectSourceViews(poses, baseline_sources);
+  for (int i = 0; i < seq.size(); ++i) {
+    const Frame& f = seq.frames[i];
+    const ImageF gt = eval::GroundTruthFromLidar(seq.scans[i], seq.T_camera_lidar, f.camera);
+    const ImageF pred = maps[i].empty() ? ImageF(f.camera.width, f.camera.height, 1, 0.f) : maps[i].depth;
+    dense.Add(f.name, eval::ComputeDepthMetrics(pred, gt));
+    std::vector<mvs::DepthView> views;
+    for (int s : sources[i].sources) {
+      if (!maps[s].empty()) views.push_back({&maps[s].depth, seq.frames[s].camera, seq.frames[s].T_world_camera});
+    }
+    const ImageF kept =
+        mvs::FilterConsistentDepth({&pred, f.camera, f.T_world_camera}, views, mvs::ConsistencyOptions());
+    filtered.Add(f.name, eval::ComputeDepthMetrics(kept, gt));
+  }
+
+  const double n = std::max(1, st.frames);
+  std::printf("\n%-14s %10s\n", "stage", "ms/frame");
+  const std::pair<const char*, double> stages[] = {
+      {"load", st.load},         {"initialize", st.initialize}, {"photometric", st.photometric},
+      {"planar", st.planar},     {"geometric", st.geometric},   {"refine", st.refine},
+      {"output", st.output}};
+  for (const auto& [name, seconds] : stages) std::printf("%-14s %10.2f\n", name, 1e3 * seconds / n);
+  const double wall_ms = 1e3 * st.total / n;
+  const double median_ms = 1e3 * Median(st.frame_seconds);
+  std::printf("%-14s %10.2f   (wall clock of the run / frames)\n", "per frame", wall_ms);
+  std::printf("%-14s %10.2f   (median over frames of the frame's own stage times)\n", "frame median",
+              median_ms);
+  std::printf("\nquality (BASELINES.md protocol, %d frames)\n%s\n", seq.size(), "dense:");
+  std::printf("%s", eval::FormatMetricsTable(dense).c_str());
+  std::printf("mv-filtered (>= 2 of 4 sources, reprojection < 2 px, relative depth < 0.01):\n%s",
+              eval::FormatMetricsTable(filtered).c_str());
+
+  if (args.Has("json")) {
+    std::ofstream out(args.Get("json"));
+    out << "{\n  \"benchmark\": \"patch_match\",\n  \"dataset\": \"" << dir << "\",\n  \"device\": \"" << device
+        << "\",\n  \"backend\": \"" << mvs::ToString(options.backend) << "\",\n  \"frames\": " << seq.size()
+        << ",\n  \"width\": " << seq.frames[0].camera.width << ",\n  \"height\": " << seq.frames[0].camera.height
+        << ",\n  \"num_scales\": " << options.num_scales << ",\n  \"num_planar_iterations\": "
+        << options.num_planar_iterations << ",\n  \"num_geom_iterations\": " << options.num_geom_iterations
+        << ",\n  \"depth_normal_consistency\": " << (options.depth_normal_consistency ? "true" : "false")
+        << ",\n  \"ms_per_frame\": " << wall_ms << ",\n  \"median_frame_ms\": " << median_ms
+        << ",\n  \"stage_ms_per_frame\": {";
+    bool first = true;
+    for (const auto& [name, seconds] : stages) {
+      out << (first ? "" : ", ") << "\"" << name << "\": " << 1e3 * seconds / n;
+      first = false;
+    }
+    out << "},\n  \"dense\": " << MetricsJson(dense) << ",\n  \"mv_filtered\": " << MetricsJson(filtered)
+        << "\n}\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const cli::UsageError& e) {
+    std::cerr << "patch_match_benchmark: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "patch_match_benchmark: error: " << e.what() << "\n";
+    return 1;
+  }
+}
