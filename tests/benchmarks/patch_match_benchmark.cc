@@ -17,6 +17,7 @@
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/eval/depth_metrics.h"
+#include "urbanmvs/eval/depth_preview.h"
 #include "urbanmvs/eval/lidar_ground_truth.h"
 #include "urbanmvs/eval/metrics_accumulator.h"
 #include "urbanmvs/eval/metrics_report.h"
@@ -61,7 +62,7 @@ std::string MetricsJson(const eval::MetricsAccumulator& m) {
 int Run(int argc, char** argv) {
   cli::Args args(argc, argv,
                  {"data", "frames", "backend", "downscale", "config", "scales", "planar", "geom", "json",
-                  "streams", "sequence"},
+                  "streams", "sequence", "preview"},
                  {"no-gc", "quiet"});
   if (args.Help()) {
     std::cout << "usage: patch_match_benchmark [--data DIR] [--sequence kitti_odometry_04] [--frames A:B]\n"
@@ -128,6 +129,14 @@ int Run(int argc, char** argv) {
     const ImageF kept =
         mvs::FilterConsistentDepth({&pred, f.camera, f.T_world_camera}, views, mvs::ConsistencyOptions());
     filtered.Add(f.name, eval::ComputeDepthMetrics(kept, gt));
+    if (args.Has("preview")) {
+      const fs::path p = args.Get("preview");
+      fs::create_directories(p);
+      const std::string stem = fs::path(f.name).stem().string();
+      eval::WriteDepthPreview((p / (stem + "_depth.png")).string(), pred, 1.0, 60.0);
+      eval::WriteDepthPreview((p / (stem + "_filtered.png")).string(), kept, 1.0, 60.0);
+      eval::WriteErrorPreview((p / (stem + "_error.png")).string(), pred, gt);
+    }
   }
 
   const double n = std::max(1, st.frames);

@@ -2,3 +2,6 @@ urbanmvs_add_test(mvs_test SOURCES matching_cost_test.cc patch_match_synthetic_t
   DEPS urbanmvs::mvs urbanmvs::sim urbanmvs::eval urbanmvs::io urbanmvs::gpu TIMEOUT 1800)
 # The scheduler is internal: its test sees the layer's private headers.
 target_include_directories(mvs_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/mvs/src)
+# GPU half of the backend tests: compiled with every build, skipped (with the reason) without a GPU.
+urbanmvs_add_test(mvs_cuda_test SOURCES patch_match_cuda_test.cc DEPS urbanmvs::mvs urbanmvs::sim urbanmvs::gpu)
+set_tests_properties(mvs_cuda_test PROPERTIES LABELS gpu)

@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Packs KITTI odometry 04 small enough to travel to the GPU machine (64 MiB for everything that travels):
+grey image_2 PNGs and Velodyne scans cropped to the points that project into image 2, in the same KITTI
+layout, so the same reader and protocol run there. Needs numpy and PIL (Debian: python3-numpy python3-pil).
+
+  pack_kitti.py SRC_DIR DST_DIR [--frames N] [--keep-colmap]
+"""
+import argparse
+import os
+import shutil
+
+import numpy as np
+from PIL import Image
+
+
+def read_calib(path):
+    calib = {}
+    with open(path) as f:
+        for line in f:
+            if ":" not in line:
+                continue
+            key, values = line.split(":", 1)
+            calib[key.strip()] = np.array([float(v) for v in values.split()])
+    return calib
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("src")
+    ap.add_argument("dst")
+    ap.add_argument("--frames", type=int, default=0, help="0 = all")
+    ap.add_argument("--keep-colmap", action="store_true")
+    args = ap.parse_args()
+    os.makedirs(os.path.join(args.dst, "image_2"), exist_ok=True)
+    os.makedirs(os.path.join(args.dst, "velodyne"), exist_ok=True)
+    os.makedirs(os.path.join(args.dst, "poses"), exist_ok=True)
+    shutil.copy(os.path.join(args.src, "calib.txt"), args.dst)
+    shutil.copy(os.path.join(args.src, "times.txt"), args.dst)
+    for p in os.listdir(os.path.join(args.src, "poses")):
+        shutil.copy(os.path.join(args.src, "poses", p), os.path.join(args.dst, "poses"))
+    if args.keep_colmap:
+        shutil.copytree(os.path.join(args.src, "colmap_sparse"), os.path.join(args.dst, "colmap_sparse"),
+                        dirs_exist_ok=True)
+    calib = read_calib(os.path.join(args.src, "calib.txt"))
+    P2 = calib["P2"].reshape(3, 4)
+    Tr = np.vstack([calib["Tr"].reshape(3, 4), [0, 0, 0, 1]])
+    names = sorted(os.listdir(os.path.join(args.src, "image_2")))
+    if args.frames:
+        names = names[: args.frames]
+    kept = total = 0
+    for name in names:
+        stem = os.path.splitext(name)[0]
+        img = Image.open(os.path.join(args.src, "image_2", name)).convert("L")
+        img.save(os.path.join(args.dst, "image_2", name), optimize=True)
+        w, h = img.size
+        pts = np.fromfile(os.path.join(args.src, "velodyne", stem + ".bin"), dtype=np.float32).reshape(-1, 4)
+        xyz1 = np.hstack([pts[:, :3], np.ones((len(pts), 1), np.float32)]).astype(np.float64)
+        cam = (P2 @ (Tr @ xyz1.T)).T
+        z = cam[:, 2]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = cam[:, 0] / z
+            v = cam[:, 1] / z
+        keep = (z > 0.05) & (u > -5) & (u < w + 5) & (v > -5) & (v < h + 5)
+        pts[keep].astype(np.float32).tofile(os.path.join(args.dst, "velodyne", stem + ".bin"))
+        kept += int(keep.sum())
+        total += len(pts)
+    print(f"packed {len(names)} frames into {args.dst}: {kept} of {total} LiDAR points kept")
+
+
+if __name__ == "__main__":
+    main()

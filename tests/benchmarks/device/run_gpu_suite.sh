@@ -1,0 +1,21 @@
+#!/bin/sh
+# Runs on the GPU machine over a copy of the working tree with .bundle (executables + libraries) and .devdata
+# (pack_kitti.py output) carried: the CUDA tests and the benchmarks, logs and JSON under $OUT.
+#   tests/benchmarks/device/run_gpu_suite.sh [SUITE]
+set -u
+B=./.bundle/run
+OUT=${OUT:-/tmp/out}
+mkdir -p "$OUT/json"
+export URBANMVS_DATA=$PWD/.devdata
+LOG="$OUT/log.txt"
+run() {  # name timeout command...
+  name=$1; t=$2; shift 2
+  echo "=== $name: $*" | tee -a "$LOG"
+  start=$(date +%s.%N)
+  timeout "$t" "$@" >>"$LOG" 2>&1; rc=$?
+  echo "=== $name: rc=$rc, $(echo "$(date +%s.%N) - $start" | bc) s" | tee -a "$LOG"
+}
+nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv | tee -a "$LOG"
+. "$(dirname "$0")/suite_${1:-default}.sh"
+tar czf "$OUT/json.tgz" -C "$OUT" json
+grep -E "^===|per frame|^mean" "$LOG" | tail -60
