@@ -11,9 +11,9 @@ LOG="$OUT/log.txt"
 run() {  # name timeout command...
   name=$1; t=$2; shift 2
   echo "=== $name: $*" | tee -a "$LOG"
-  start=$(date +%s.%N)
+  start=$(date +%s)
   timeout "$t" "$@" >>"$LOG" 2>&1; rc=$?
-  echo "=== $name: rc=$rc, $(echo "$(date +%s.%N) - $start" | bc) s" | tee -a "$LOG"
+  echo "=== $name: rc=$rc, $(( $(date +%s) - start )) s" | tee -a "$LOG"
 }
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv | tee -a "$LOG"
 . "$(dirname "$0")/suite_${1:-default}.sh"
