@@ -1,0 +1,415 @@
+#include "urbanmvs/map/tile_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+#include "atomic_file.h"
+#include "crc32.h"
+#include "manifest.h"
+#include "tile_store.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/core/timer.h"
+#include "urbanmvs/map/map_metadata.h"
+#include "voxel_chunk.h"
+#include "voxel_table.h"
+
+namespace fs = std::filesystem;
+
+namespace urbanmvs::map {
+
+uint64_t TileCloud::TotalCount() const {
+  return std::accumulate(counts.begin(), counts.end(), uint64_t{0});
+}
+
+namespace {
+
+// What the map knows about one tile: its voxels in memory (if loaded) and its newest file.
+struct TileRecord {
+  std::unique_ptr<internal::VoxelTable> memory;
+  size_t memory_bytes = 0;  // accounted in resident_bytes
+  bool dirty = false;       // memory holds points its file does not
+  uint64_t last_touch = 0;
+  internal::ManifestTile file;  // the newest file ("" = none yet)
+  std::string committed_file;   // the file the manifest names ("" = none)
+};
+
+bool SamePose(const Pose& a, const Pose& b) {
+  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff() <= 1e-9;
+}
+
+int64_t FloorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+}  // namespace
+
+struct TileMap::Impl {
+  std::string dir;
+  TileMapOptions options;
+  MapFrame frame;
+  int voxels_per_tile = 0;
+  size_t budget_bytes = 0;
+  std::map<TileId, TileRecord> tiles;
+  uint64_t touch_clock = 0;
+  uint64_t next_generation = 0;
+  std::string committed_state_file;
+  bool resumed = false;
+  int next_frame = 0;
+  std::string resume_state;
+  bool finalized = false;
+  TileMapStats stats;
+  FaultHook hook;
+
+  std::string Path(const std::string& relative) const {
+    return (fs::path(dir) / relative).string();
+  }
+  void Hook(const std::string& point) const {
+    if (hook) hook(point);
+  }
+  internal::AtomicHook HookFor(const std::string& prefix) const {
+    if (!hook) return nullptr;
+    return [this, prefix](const std::string& point) { hook(prefix + "_" + point); };
+  }
+
+  void Open(OpenMode mode);
+  void SetResident(TileRecord& r) {
+    const size_t now = r.memory ? r.memory->MemoryBytes() : 0;
+    stats.resident_bytes = stats.resident_bytes - r.memory_bytes + now;
+    r.memory_bytes = now;
+    stats.peak_resident_bytes = std::max(stats.peak_resident_bytes, stats.resident_bytes);
+  }
+  void CountTilesInMemory() {
+    stats.tiles_in_memory = 0;
+    for (const auto& [id, r] : tiles) stats.tiles_in_memory += r.memory != nullptr;
+  }
+  void Load(const TileId& id, TileRecord& r);
+  void WriteTile(const TileId& id, TileRecord& r);
+  void EnforceBudget();
+  void Commit(int next, bool complete, const std::string& state);
+};
+
+void TileMap::Impl::Open(OpenMode mode) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / internal::kTileFolder, ec);
+  if (ec) throw InputError(dir, "cannot create the map folder: " + ec.message());
+  const std::string manifest_path = Path(internal::kManifestName);
+  const bool has_manifest = fs::exists(manifest_path, ec);
+  if (has_manifest && mode == OpenMode::kCreate) {
+    throw InputError(manifest_path,
+                     "the folder already holds a map; resume it or overwrite it, or choose another "
+                     "folder");
+  }
+  if (!has_manifest || mode == OpenMode::kOverwrite) {
+    internal::RemoveMapFiles(dir, {}, true);
+    return;
+  }
+  const internal::Manifest m =
+      internal::ParseManifest(internal::ReadWholeFile(manifest_path), manifest_path);
+  if (m.tile_size != options.tile_size) {
+    throw InputError(manifest_path, StrCat("tile_size is ", options.tile_size,
+                                           " m in the options but ", m.tile_size, " m in the map"));
+  }
+  if (m.voxel_size != options.voxel_size) {
+    throw InputError(manifest_path,
+                     StrCat("voxel_size is ", options.voxel_size, " m in the options but ",
+                            m.voxel_size, " m in the map"));
+  }
+  if (!SamePose(m.frame.T_map_world, frame.T_map_world) ||
+      m.frame.georeferenced != frame.georeferenced ||
+      (frame.georeferenced &&
+       (std::abs(m.frame.origin.latitude - frame.origin.latitude) > 1e-12 ||
+        std::abs(m.frame.origin.longitude - frame.origin.longitude) > 1e-12 ||
+        std::abs(m.frame.origin.altitude - frame.origin.altitude) > 1e-9))) {
+    throw InputError(manifest_path, "the map frame differs from the one the map was built in");
+  }
+  std::vector<std::string> keep;
+  for (const internal::ManifestTile& t : m.tiles) {
+    const std::string path = Path(t.file);
+    const auto size = fs::file_size(path, ec);
+    if (ec || size != t.bytes) {
+      throw InputError(path, ec ? "missing (the manifest names it)"
+                                : StrCat("is ", size, " bytes, the manifest says ", t.bytes));
+    }
+    TileRecord r;
+    r.file = t;
+    r.committed_file = t.file;
+    tiles.emplace(t.id, std::move(r));
+    keep.push_back(t.file);
+  }
+  if (!m.state_file.empty()) {
+    const std::string path = Path(m.state_file);
+    resume_state = internal::ReadWholeFile(path);
+    if (resume_state.size() != m.state_bytes ||
+        internal::Crc32(resume_state.data(), resume_state.size()) != m.state_crc) {
+      throw InputError(path, "corrupt: size or checksum differs from the manifest's");
+    }
+    committed_state_file = m.state_file;
+    keep.push_back(m.state_file);
+  }
+  internal::RemoveMapFiles(dir, keep, false);
+  next_generation = m.next_generation;
+  next_frame = m.next_frame;
+  resumed = true;
+  stats.tiles = static_cast<int64_t>(tiles.size());
+}
+
+void TileMap::Impl::Load(const TileId& id, TileRecord& r) {
+  r.memory = std::make_unique<internal::VoxelTable>();
+  if (!r.file.file.empty()) {
+    const std::string path = Path(r.file.file);
+    internal::DecodeChunks(internal::ReadWholeFile(path), path, id, options.tile_size,
+                           options.voxel_size, r.memory.get());
+    stats.reloads++;
+  }
+}
+
+void TileMap::Impl::WriteTile(const TileId& id, TileRecord& r) {
+  const Timer timer;
+  const std::string relative = internal::TileFileName(id, next_generation++);
+  const std::string bytes =
+      internal::EncodeChunk(id, options.tile_size, options.voxel_size, *r.memory);
+  internal::WriteFileAtomically(Path(relative), bytes, HookFor("tile"));
+  Hook("tile_renamed");
+  // An uncommitted older generation is garbage now; the committed one stays until the next
+  // manifest no longer names it.
+  if (!r.file.file.empty() && r.file.file != r.committed_file) {
+    std::error_code ec;
+    fs::remove(Path(r.file.file), ec);
+  }
+  r.file.id = id;
+  r.file.file = relative;
+  r.file.voxels = r.memory->size();
+  r.file.bytes = bytes.size();
+  r.file.crc = internal::Crc32(bytes.data(), bytes.size());
+  r.dirty = false;
+  stats.flushes++;
+  stats.bytes_written += static_cast<int64_t>(bytes.size());
+  stats.write_seconds += timer.Seconds();
+}
+
+void TileMap::Impl::EnforceBudget() {
+  while (stats.resident_bytes > budget_bytes) {
+    // The least recently touched tile in memory goes to disk.
+    TileRecord* victim = nullptr;
+    TileId victim_id;
+    for (auto& [id, r] : tiles) {
+      if (r.memory && (victim == nullptr || r.last_touch < victim->last_touch)) {
+        victim = &r;
+        victim_id = id;
+      }
+    }
+    if (victim == nullptr) return;
+    if (victim->dirty) WriteTile(victim_id, *victim);
+    victim->memory.reset();
+    SetResident(*victim);
+  }
+}
+
+void TileMap::Impl::Commit(int next, bool complete, const std::string& state) {
+  std::string state_file;
+  uint32_t state_crc = 0;
+  if (!state.empty()) {
+    state_file = internal::StateFileName(next_generation++);
+    internal::WriteFileAtomically(Path(state_file), state, HookFor("state"));
+    state_crc = internal::Crc32(state.data(), state.size());
+    Hook("state_written");
+  }
+  for (auto& [id, r] : tiles) {
+    if (r.memory && r.dirty) WriteTile(id, r);
+  }
+  internal::Manifest m;
+  m.tile_size = options.tile_size;
+  m.voxel_size = options.voxel_size;
+  m.world_up = options.world_up;
+  m.frame = frame;
+  m.next_frame = next;
+  m.complete = complete;
+  m.next_generation = next_generation;
+  m.state_file = state_file;
+  m.state_bytes = state.size();
+  m.state_crc = state_crc;
+  for (const auto& [id, r] : tiles) {
+    if (!r.file.file.empty()) m.tiles.push_back(r.file);
+  }
+  Hook("before_manifest");
+  internal::WriteFileAtomically(Path(internal::kManifestName), internal::FormatManifest(m),
+                                HookFor("manifest"));
+  Hook("manifest_written");
+  // Committed: the files the previous manifest named and this one does not are garbage.
+  std::error_code ec;
+  for (auto& [id, r] : tiles) {
+    if (!r.committed_file.empty() && r.committed_file != r.file.file) {
+      fs::remove(Path(r.committed_file), ec);
+    }
+    r.committed_file = r.file.file;
+  }
+  if (!committed_state_file.empty() && committed_state_file != state_file) {
+    fs::remove(Path(committed_state_file), ec);
+  }
+  committed_state_file = state_file;
+  next_frame = next;
+  stats.checkpoints++;
+}
+
+TileMap::TileMap(const std::string& directory, const TileMapOptions& options, const MapFrame& frame,
+                 OpenMode mode)
+    : impl_(std::make_unique<Impl>()) {
+  std::string error;
+  if (!options.Check(&error)) throw std::invalid_argument("TileMapOptions: " + error);
+  if (!IsValidPose(frame.T_map_world, 1e-6)) {
+    throw std::invalid_argument("MapFrame: T_map_world is not a rigid transform");
+  }
+  Impl& s = *impl_;
+  s.dir = directory;
+  s.options = options;
+  s.frame = frame;
+  s.voxels_per_tile = static_cast<int>(std::lround(options.tile_size / options.voxel_size));
+  s.budget_bytes = static_cast<size_t>(options.memory_budget_mb * 1024.0 * 1024.0);
+  s.Open(mode);
+}
+
+TileMap::~TileMap() = default;
+
+bool TileMap::resumed() const { return impl_->resumed; }
+int TileMap::next_frame() const { return impl_->next_frame; }
+const std::string& TileMap::resume_state() const { return impl_->resume_state; }
+bool TileMap::finalized() const { return impl_->finalized; }
+const TileMapStats& TileMap::stats() const { return impl_->stats; }
+const TileMapOptions& TileMap::options() const { return impl_->options; }
+const MapFrame& TileMap::frame() const { return impl_->frame; }
+const std::string& TileMap::directory() const { return impl_->dir; }
+void TileMap::SetFaultHookForTesting(FaultHook hook) { impl_->hook = std::move(hook); }
+
+TileId TileMap::TileOf(const Eigen::Vector3d& p) const {
+  const double v = impl_->options.voxel_size;
+  const int64_t n = impl_->voxels_per_tile;
+  return {static_cast<int>(FloorDiv(static_cast<int64_t>(std::floor(p.x() / v)), n)),
+          static_cast<int>(FloorDiv(static_cast<int64_t>(std::floor(p.y() / v)), n))};
+}
+
+void TileMap::Insert(const PointCloud& cloud) {
+  Impl& s = *impl_;
+  if (s.finalized) throw std::logic_error("TileMap::Insert after Finalize");
+  if (!cloud.IsConsistent()) {
+    throw std::invalid_argument("TileMap::Insert: normals/colors do not match the points");
+  }
+  const size_t n = cloud.size();
+  if (n == 0) return;
+  const double v = s.options.voxel_size;
+  const int64_t per_tile = s.voxels_per_tile;
+  // A voxel index must fit the tile and z fields (int32 tiles and z voxels) with a wide margin.
+  const double max_index = 1e9;
+  struct Placed {
+    TileId tile;
+    uint32_t point;
+    uint64_t key;
+    Eigen::Vector3d map;
+  };
+  std::vector<Placed> placed(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = s.frame.T_map_world * cloud.points[i].cast<double>();
+    if (!p.allFinite()) {
+      throw InputError("TileMap::Insert", StrCat("point ", i, " is not finite"));
+    }
+    const double fx = std::floor(p.x() / v), fy = std::floor(p.y() / v), fz = std::floor(p.z() / v);
+    if (std::abs(fx) > max_index || std::abs(fy) > max_index || std::abs(fz) > max_index) {
+      throw InputError("TileMap::Insert", StrCat("point ", i, " (", p.transpose(),
+                                                 ") is too far from the map origin"));
+    }
+    const int64_t vx = static_cast<int64_t>(fx), vy = static_cast<int64_t>(fy);
+    const int64_t tx = FloorDiv(vx, per_tile), ty = FloorDiv(vy, per_tile);
+    Placed& q = placed[i];
+    q.tile = {static_cast<int>(tx), static_cast<int>(ty)};
+    q.point = static_cast<uint32_t>(i);
+    q.key = internal::VoxelKey(static_cast<int>(vx - tx * per_tile),
+                               static_cast<int>(vy - ty * per_tile), static_cast<int32_t>(fz));
+    q.map = p;
+  }
+  // Tile by tile (stable: the points of a voxel are summed in input order, whatever the budget).
+  std::stable_sort(placed.begin(), placed.end(),
+                   [](const Placed& a, const Placed& b) { return a.tile < b.tile; });
+  const bool has_normals = cloud.HasNormals(), has_colors = cloud.HasColors();
+  const Eigen::Matrix3d R = s.frame.T_map_world.linear();
+  for (size_t begin = 0; begin < n;) {
+    size_t end = begin;
+    while (end < n && placed[end].tile == placed[begin].tile) ++end;
+    const TileId id = placed[begin].tile;
+    auto [it, created] = s.tiles.try_emplace(id);
+    TileRecord& r = it->second;
+    if (created) s.stats.tiles++;
+    if (!r.memory) s.Load(id, r);
+    const double x0 = id.x * s.options.tile_size, y0 = id.y * s.options.tile_size;
+    r.memory->Reserve(r.memory->size() + (end - begin));
+    for (size_t k = begin; k < end; ++k) {
+      const Placed& q = placed[k];
+      internal::VoxelSum& sum = (*r.memory)[q.key];
+      sum.position[0] += q.map.x() - x0;
+      sum.position[1] += q.map.y() - y0;
+      sum.position[2] += q.map.z();
+      sum.count++;
+      if (has_normals) {
+        const Eigen::Vector3f nm = (R * cloud.normals[q.point].cast<double>()).cast<float>();
+        for (int c = 0; c < 3; ++c) sum.normal[c] += nm[c];
+      }
+      if (has_colors) {
+        for (int c = 0; c < 3; ++c) sum.color[c] += cloud.colors[q.point][c];
+        sum.color_count++;
+      }
+    }
+    r.dirty = true;
+    r.last_touch = ++s.touch_clock;
+    s.SetResident(r);
+    s.EnforceBudget();
+    begin = end;
+  }
+  s.stats.points_inserted += static_cast<int64_t>(n);
+  s.CountTilesInMemory();
+}
+
+void TileMap::Checkpoint(int next_frame, const std::string& state) {
+  if (impl_->finalized) throw std::logic_error("TileMap::Checkpoint after Finalize");
+  impl_->Commit(next_frame, false, state);
+}
+
+void TileMap::Finalize(int num_frames) {
+  Impl& s = *impl_;
+  if (s.finalized) return;
+  s.Commit(num_frames, true, "");
+  WriteMapProjectorInfo(s.Path(kMapProjectorInfoName), s.frame);
+  for (auto& [id, r] : s.tiles) {
+    r.memory.reset();
+    s.SetResident(r);
+  }
+  s.CountTilesInMemory();
+  s.finalized = true;
+}
+
+std::vector<TileId> TileMap::Tiles() const {
+  std::vector<TileId> ids;
+  for (const auto& [id, r] : impl_->tiles) ids.push_back(id);
+  return ids;
+}
+
+TileCloud TileMap::ReadTile(const TileId& id) const {
+  const Impl& s = *impl_;
+  const auto it = s.tiles.find(id);
+  if (it == s.tiles.end()) {
+    TileCloud empty;
+    empty.id = id;
+    empty.size = s.options.tile_size;
+    empty.x_min = id.x * s.options.tile_size;
+    empty.y_min = id.y * s.options.tile_size;
+    return empty;
+  }
+  if (it->second.memory) return internal::ToTileCloud(id, s.options.tile_size, *it->second.memory);
+  internal::VoxelTable table;
+  const std::string path = s.Path(it->second.file.file);
+  internal::DecodeChunks(internal::ReadWholeFile(path), path, id, s.options.tile_size,
+                         s.options.voxel_size, &table);
+  return internal::ToTileCloud(id, s.options.tile_size, table);
+}
+
+}  // namespace urbanmvs::map
