@@ -7,7 +7,9 @@ urbanmvs_set_warnings(urbanmvs_cli_args)
 add_executable(urbanmvs main.cc commands.cc
   info_command.cc
   eval_command.cc
-  simulate_command.cc)
-target_link_libraries(urbanmvs PRIVATE urbanmvs_cli_args urbanmvs::io urbanmvs::sim urbanmvs::eval)
+  simulate_command.cc
+  depth_command.cc)
+target_link_libraries(urbanmvs PRIVATE urbanmvs_cli_args urbanmvs::io urbanmvs::sim urbanmvs::eval
+  urbanmvs::mvs)
 urbanmvs_set_warnings(urbanmvs)
 install(TARGETS urbanmvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,12 +6,14 @@ namespace urbanmvs::cli {
 int RunInfo(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunEval(int argc, char** argv);
+int RunDepth(int argc, char** argv);
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"info", "frames, intrinsics, baselines and LiDAR coverage of a dataset", RunInfo},
       {"simulate", "render the synthetic street with exact ground truth (KITTI layout)", RunSimulate},
       {"eval", "depth metrics of predicted depth maps against ground truth (BASELINES.md)", RunEval},
+      {"depth", "PatchMatch depth and normal maps of a dataset's frames", RunDepth},
   };
   return commands;
 }

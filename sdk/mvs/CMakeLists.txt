@@ -9,3 +9,7 @@ else()
   list(APPEND mvs_sources src/cuda_unavailable.cc)
 endif()
 urbanmvs_add_library(mvs SOURCES ${mvs_sources} PUBLIC_DEPS urbanmvs::core PRIVATE_DEPS urbanmvs::gpu)
+if(URBANMVS_HAVE_CUDA)
+  # No fused multiply-adds: the kernels then round exactly like the CPU reference (see hd/math.h).
+  set_source_files_properties(src/cuda/patch_match_kernels.cu PROPERTIES COMPILE_OPTIONS --fmad=false)
+endif()

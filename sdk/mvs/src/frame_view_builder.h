@@ -15,14 +15,12 @@ struct SourceParts {
   int pitch = 0;  // bytes per image row
   const uint8_t* mask = nullptr;
   const float* depth = nullptr;
-  unsigned long long texture = 0;
 };
 
 struct FrameViewParts {
   const uint8_t* ref_image = nullptr;
   int ref_pitch = 0;  // bytes per image row
   const uint8_t* ref_mask = nullptr;
-  unsigned long long ref_texture = 0;
   std::vector<SourceParts> sources;  // in task.sources order
   impl::Plane* planes = nullptr;
   float* costs = nullptr;

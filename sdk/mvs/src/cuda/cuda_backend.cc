@@ -1,7 +1,7 @@
 // The CUDA backend: the same primitives as the CPU backend, each a kernel (patch_match_kernels.cu) over the
-// pixels of one frame at one level calling the shared per-pixel code of impl/. Memory layout on the device (per frame and level):
-// images as pitched 8-bit buffers with texture objects over them (bilinear reads for the matching cost),
-// planes as float4 {nx, ny, nz, depth}, costs float, views uint32, all row-major width * height.
+// pixels of one frame at one level calling the shared per-pixel code of impl/. Memory layout on the device,
+// per frame and level: images as pitched 8-bit buffers; planes as float4 {nx, ny, nz, depth}, costs float,
+// views uint32, all row-major width * height.
 // Each scheduler worker owns a stream; a task's kernels run on its worker's stream and the task ends with a
 // stream synchronization, so frames finished by one worker are complete for all others.
 #include <cuda_runtime.h>
@@ -326,7 +326,6 @@ class CudaBackend final : public Backend {
     const DeviceImageU8& image = ref.pyramid.at(task.level);
     parts.ref_image = image.data();
     parts.ref_pitch = static_cast<int>(image.pitch());
-    parts.ref_texture = image.texture();
     parts.ref_mask = task.level < static_cast<int>(ref.masks.size()) ? ref.masks[task.level].data() : nullptr;
     for (const SourceLink& s : task.sources) {
       const CudaFrame& src = frames_.at(s.frame);
@@ -334,7 +333,6 @@ class CudaBackend final : public Backend {
       SourceParts sp;
       sp.image = simg.data();
       sp.pitch = static_cast<int>(simg.pitch());
-      sp.texture = simg.texture();
       sp.mask = task.level < static_cast<int>(src.masks.size()) ? src.masks[task.level].data() : nullptr;
       if (source_stage >= 0) {
         const auto it = src.published.find(source_stage);

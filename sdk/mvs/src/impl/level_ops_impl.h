@@ -60,7 +60,7 @@ UMVS_HD Plane UpsamplePixel(const FrameView& fine, const UpsampleParams& up, int
       const float fx = 2.f * qx + 0.5f, fy = 2.f * qy + 0.5f;
       const float ds = (qx - cu) * (qx - cu) + (qy - cv) * (qy - cv);
       const float di = fine.ref.Bilinear(fx, fy) - ip;
-      const float w = expf(-ds * inv_s - di * di * inv_r);
+      const float w = hd::Exp(-ds * inv_s - di * di * inv_r);
       const Vec3f n = NormalOf(pq);
       const Vec3f ray_q = hd::PixelRay(up.Kc, static_cast<float>(qx), static_cast<float>(qy));
       float d = PlaneDepthAt(n, pq.depth, ray_q, ray_p);

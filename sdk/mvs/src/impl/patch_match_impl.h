@@ -14,6 +14,7 @@
 
 #include "impl/image_sampler_impl.h"
 #include "urbanmvs/hd/hd.h"
+#include "urbanmvs/hd/math.h"
 #include "urbanmvs/hd/philox.h"
 #include "urbanmvs/hd/reprojection.h"
 
@@ -132,10 +133,7 @@ UMVS_HD float RandomDepth(const FrameView& f, hd::RandomStream& rng) {
 
 // A uniformly random unit normal, flipped to face the camera along `ray`.
 UMVS_HD Vec3f RandomNormal(Vec3f ray, hd::RandomStream& rng) {
-  const float z = 2.f * rng.Uniform() - 1.f;
-  const float phi = 2.f * hd::kPi * rng.Uniform();
-  const float r = sqrtf(fmaxf(0.f, 1.f - z * z));
-  Vec3f n{r * cosf(phi), r * sinf(phi), z};
+  Vec3f n = rng.UnitVector();
   if (hd::Dot(n, ray) > 0.f) n = -n;
   return n;
 }
@@ -194,7 +192,7 @@ UMVS_HD void BuildRefPatch(const FrameView& f, int x, int y, Patch& p) {
     const int dy = -kPatchRadius + kPatchStep * (k / kPatchSide);
     const float r = f.ref.At(x + dx, y + dy);
     const float dist = sqrtf(static_cast<float>(dx * dx + dy * dy));
-    const float w = expf(-dist * inv_s - fabsf(r - center) * inv_c);
+    const float w = hd::Exp(-dist * inv_s - fabsf(r - center) * inv_c);
     p.set_w(k, w);
     p.set_wr(k, r);
     sw += w;
@@ -294,7 +292,7 @@ UMVS_HD float ConsistencyTerm(const FrameView& f, int x, int y, const Plane& h) 
       const float dq = f.planes[qy * f.K0.width + qx].depth;
       if (!(dq > 0.f)) continue;
       const Vec3f Xq = dq * hd::PixelRay(f.K0, static_cast<float>(qx), static_cast<float>(qy));
-      const float w = expf(-fabsf(f.ref.At(qx, qy) - ip) * (1.f / 255.f));
+      const float w = hd::Exp(-fabsf(f.ref.At(qx, qy) - ip) * (1.f / 255.f));
       sum += w * fabsf(hd::Dot(n, Xq - Xp));
       sum_w += w;
     }
@@ -360,10 +358,10 @@ UMVS_HD float Score(const FrameView& f, const PassParams& pass, int x, int y, co
   if (pass.planar && prior != nullptr) {
     const float dd = h.depth - prior->depth;
     const float cos_a = fminf(1.f, fmaxf(-1.f, hd::Dot(NormalOf(h), NormalOf(*prior))));
-    const float da = acosf(cos_a);
-    const float p = expf(-dd * dd / (2.f * pass.sigma_depth * pass.sigma_depth)) *
-                    expf(-da * da / (2.f * pass.sigma_angle * pass.sigma_angle));
-    return photo * photo / 0.18f - logf(0.5f + p);
+    const float da = hd::Acos(cos_a);
+    const float p = hd::Exp(-dd * dd / (2.f * pass.sigma_depth * pass.sigma_depth)) *
+                    hd::Exp(-da * da / (2.f * pass.sigma_angle * pass.sigma_angle));
+    return photo * photo / 0.18f - hd::Log(0.5f + p);
   }
   return photo;
 }
@@ -435,7 +433,7 @@ UMVS_HD uint32_t SelectViews(const FrameView& f, const PassParams& pass, int x, 
                              const float (*cand_costs)[kViews], hd::RandomStream& rng,
                              float* weights) {
   const float t = static_cast<float>(pass.iteration);
-  const float good = f.cost.good_threshold * expf(-t * t / f.cost.good_decay);
+  const float good = f.cost.good_threshold * hd::Exp(-t * t / f.cost.good_decay);
   const int w = f.K0.width, h = f.K0.height;
   float prob[kViews];
   float total = 0.f;
@@ -452,7 +450,7 @@ UMVS_HD uint32_t SelectViews(const FrameView& f, const PassParams& pass, int x, 
       const float c = cand_costs[j][i];
       if (c < good) {
         ++n_good;
-        sum_good += expf(-c * c / 0.18f);
+        sum_good += hd::Exp(-c * c / 0.18f);
       } else if (c > f.cost.bad_threshold) {
         ++n_bad;
       }
@@ -461,7 +459,7 @@ UMVS_HD uint32_t SelectViews(const FrameView& f, const PassParams& pass, int x, 
     if (n_good > 2 && n_bad < 3) {
       score = sum_good / n_good;
     } else if (n_bad < 3) {
-      score = expf(-good * good / 0.32f);
+      score = hd::Exp(-good * good / 0.32f);
     }
     // Prior: the four direct neighbours' selections of the last evaluation.
     float prior = 0.f;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "urbanmvs/hd/hd.h"
+#include "urbanmvs/hd/math.h"
 
 namespace urbanmvs::hd {
 
@@ -57,10 +58,26 @@ class RandomStream {
     }
     return ToUnitFloat(block_.v[used_++]);
   }
-  // Standard normal (Box-Muller on two uniforms).
+  // Standard normal: Marsaglia's polar method (no trigonometry: identical on both backends).
   UMVS_HD float Normal() {
-    const float u1 = fmaxf(Uniform(), 1e-7f), u2 = Uniform();
-    return sqrtf(-2.f * logf(u1)) * cosf(2.f * kPi * u2);
+    for (int attempt = 0; attempt < 16; ++attempt) {
+      const float u = 2.f * Uniform() - 1.f, v = 2.f * Uniform() - 1.f;
+      const float s = u * u + v * v;
+      if (s > 0.f && s < 1.f) return u * sqrtf(-2.f * Log(s) / s);
+    }
+    return 0.f;
+  }
+  // A uniformly distributed unit vector: Marsaglia's method on the unit disc.
+  UMVS_HD Vec3f UnitVector() {
+    for (int attempt = 0; attempt < 16; ++attempt) {
+      const float a = 2.f * Uniform() - 1.f, b = 2.f * Uniform() - 1.f;
+      const float s = a * a + b * b;
+      if (s < 1.f) {
+        const float r = 2.f * sqrtf(1.f - s);
+        return {a * r, b * r, 1.f - 2.f * s};
+      }
+    }
+    return {0.f, 0.f, 1.f};
   }
 
  private:

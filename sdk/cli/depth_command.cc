@@ -1,0 +1,96 @@
+// urbanmvs depth DATASET --out DIR [--config FILE] [--frames A:B] [--backend cpu|cuda]: PatchMatch depth and
+// normal maps of every frame, written as COLMAP .bin arrays, 16-bit depth PNG and a colour preview.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "args.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/core/progress.h"
+#include "urbanmvs/eval/depth_preview.h"
+#include "urbanmvs/io/config.h"
+#include "urbanmvs/io/dataset.h"
+#include "urbanmvs/io/depth_io.h"
+#include "urbanmvs/mvs/patch_match.h"
+
+namespace fs = std::filesystem;
+
+namespace urbanmvs::cli {
+namespace {
+
+const char kUsage[] =
+    "usage: urbanmvs depth DATASET --out DIR [--config FILE] [--frames A:B] [--backend cpu|cuda]\n"
+    "\n"
+    "Runs PatchMatch MVS (the schedule of the config's patch_match: section) over the frames of a\n"
+    "KITTI odometry or raw dataset and writes per frame, named after the image:\n"
+    "  DIR/depth/NAME.depth.bin, DIR/normal/NAME.normal.bin  COLMAP dense arrays (float32)\n"
+    "  DIR/depth/NAME.png                                  16-bit PNG, depth * 256 (KITTI)\n"
+    "  DIR/cost/NAME.cost.bin                              matching cost, 1 - NCC\n"
+    "  DIR/preview/NAME.png                                colourized depth (1-80 m)\n"
+    "\n"
+    "  --config FILE     YAML with dataset: and patch_match: sections (configs/default.yaml)\n"
+    "  --frames A:B      frame numbers A to B inclusive (A: = to the end)\n"
+    "  --backend B       cpu or cuda (overrides the config)\n"
+    "  --quiet           warnings and errors only\n";
+
+}  // namespace
+
+int RunDepth(int argc, char** argv) {
+  const Args args(argc, argv, {"out", "config", "frames", "backend"}, {"quiet"});
+  if (args.Help()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (args.Positional().size() != 1) throw UsageError("expected one DATASET (see --help)");
+  if (!args.Has("out")) throw UsageError("--out DIR is required");
+  if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
+
+  io::DatasetOptions dataset;
+  mvs::PatchMatchOptions options;
+  if (args.Has("config")) {
+    const io::Config config = io::Config::Load(args.Get("config"));
+    config.Read("dataset", &dataset);
+    config.Read("patch_match", &options);
+    config.CheckNoUnusedKeys();
+  }
+  const auto range = args.GetRange("frames", {dataset.first_frame, dataset.last_frame});
+  dataset.first_frame = range.first;
+  dataset.last_frame = range.second;
+  if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &options.backend)) {
+    throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
+  }
+  std::string error;
+  if (!options.Check(&error)) throw UsageError("patch_match." + error);
+
+  const std::string path = args.Positional()[0];
+  const Sequence sequence = io::ReadDataset(path, dataset);
+  if (sequence.frames.empty()) throw InputError(path, "no frames in the requested range");
+  const fs::path out = args.Get("out");
+  for (const char* sub : {"depth", "normal", "cost", "preview"}) fs::create_directories(out / sub);
+
+  LogInfo(StrCat("depth: ", sequence.size(), " frames of ", sequence.frames[0].camera.width, "x",
+                 sequence.frames[0].camera.height, " from ", path, ", backend ",
+                 mvs::ToString(options.backend)));
+  mvs::PatchMatch patch_match(options);
+  Progress progress("depth", sequence.size());
+  SequenceFrameSource source(sequence);
+  patch_match.Run(source, [&](int frame, DepthNormalMaps&& maps) {
+    const std::string name = fs::path(sequence.frames[frame].name).stem().string();
+    if (!maps.empty()) {
+      io::WriteColmapArray((out / "depth" / (name + ".depth.bin")).string(), maps.depth);
+      io::WriteColmapArray((out / "normal" / (name + ".normal.bin")).string(), maps.normal);
+      io::WriteColmapArray((out / "cost" / (name + ".cost.bin")).string(), maps.cost);
+      io::WriteDepthPng((out / "depth" / (name + ".png")).string(), maps.depth);
+      eval::WriteDepthPreview((out / "preview" / (name + ".png")).string(), maps.depth, 1.0, 80.0);
+    }
+    progress.Advance();
+  });
+  progress.Finish();
+  const mvs::PatchMatchStats& st = patch_match.stats();
+  std::printf("depth maps of %d frames in %s (%d skipped), %.1f ms per frame\n", st.frames,
+              out.string().c_str(), st.skipped_frames, 1e3 * st.total / std::max(1, st.frames));
+  return 0;
+}
+
+}  // namespace urbanmvs::cli
