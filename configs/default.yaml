@@ -1,0 +1,63 @@
+# UrbanMVS default configuration: the paper's parameters (ALGORITHM.md, "Parameters of the paper").
+# Every key mirrors a field of an Options struct (the header named in each section says what it means);
+# unknown keys are errors. Omitted keys keep these defaults.
+
+# io::DatasetOptions (sdk/io/include/urbanmvs/io/dataset.h): which frames of which recording.
+dataset:
+  format: auto          # auto | kitti_odometry | kitti_raw
+  first_frame: 0        # first frame number, >= 0
+  last_frame: -1        # last frame number, inclusive; -1 = to the end
+  step: 1               # every step-th frame, >= 1
+  camera: 2             # reference camera (KITTI: 2 = left colour)
+  load_images: true
+  grey: false           # PatchMatch converts to grey itself; colour is kept for fused point colours
+  load_right: false     # the stereo partner (needed by the stereo seed provider)
+  load_scans: false     # LiDAR scans (needed by the LiDAR seed provider and by evaluation)
+  poses_path: ""        # KITTI odometry: "" = poses/*.txt or poses.txt
+  mask_dir: ""          # "" = no masks; else <mask_dir>/<image name>.png, 0 = ignore the pixel (COLMAP)
+
+# mvs::PatchMatchOptions (sdk/mvs/include/urbanmvs/mvs/patch_match_options.h).
+patch_match:
+  backend: cpu                  # cpu (threads, the reference) | cuda (GPU)
+  # Source views: the K temporal neighbours nearest in time with a usable baseline.
+  num_sources: 4                # K, 1..8
+  max_source_offset: 6          # sources among frames i-6 .. i+6
+  min_baseline: 0.05            # metres; closer sources are skipped (a stopped car)
+  # Search range, metres (BASELINES.md: 0.6-96 m, the widened KITTI range 1-80 m).
+  min_depth: 0.6
+  max_depth: 96.0
+  # Schedule; each stage can be switched off for the paper's ablation.
+  num_scales: 3                 # MS: pyramid levels (factor 2); 1 = single scale
+  num_photo_iterations: 3       # N_photo per level
+  num_planar_iterations: 3      # N_planar per level (ACMP planar priors); 0 = off
+  num_geom_iterations: 2        # N_geom geometric passes per level; 0 = off
+  depth_normal_consistency: true  # GC: the depth-normal consistency term L_cons
+  refine: true                  # Ref: the global refiner after every level
+  # Matching cost: bilateral-weighted NCC, 11x11 window, stride 2.
+  sigma_spatial: 5.0            # pixels
+  sigma_color: 3.0              # intensity levels (0-255)
+  # View selection (ACMH/ACMP).
+  good_threshold: 0.8           # tau(t) = 0.8 exp(-t^2 / 90)
+  bad_threshold: 1.2
+  num_view_samples: 15          # Monte-Carlo draws per pixel
+  perturbation: 0.02            # relative depth perturbation at t = 0 (halved every iteration)
+  # Planar priors (ACMP).
+  support_cost_threshold: 0.1   # support points need a cost below this
+  support_cell_size: 5          # one support point per 5x5 cell
+  prior_sigma_angle_deg: 5.0    # sigma_a; sigma_d = (max_depth - min_depth) / 64
+  # Geometric consistency (ACMM) and depth-normal consistency (the paper).
+  lambda_rep: 0.1               # weight of L_rep
+  tau: 2.0                      # pixels: L_rep = min(reprojection error, tau)
+  lambda_cons: 0.1              # weight of L_cons
+  # Multi-scale (ACMM).
+  upsample_sigma_spatial: 0.5   # joint bilateral upsampling, coarse pixels
+  upsample_sigma_range: 25.5    # intensity levels (0-255)
+  upsample_radius: 2            # coarse pixels
+  detail_margin: 0.1            # detail restorer: a fine hypothesis must lower the cost by this much
+  # Seeds (any seed provider): Gaussian perturbation of seeded hypotheses.
+  seed_depth_noise: 0.02        # relative depth sigma
+  seed_normal_noise_deg: 3.0    # degrees
+  # Execution.
+  random_seed: 0                # counter-based random numbers: same seed, same result
+  num_threads: 0                # CPU threads; 0 = all cores
+  gpu_streams: 4                # CUDA: frames processed concurrently
