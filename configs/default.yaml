@@ -31,6 +31,7 @@ patch_match:
   num_photo_iterations: 3       # N_photo per level
   num_planar_iterations: 3      # N_planar per level (ACMP planar priors); 0 = off
   num_geom_iterations: 2        # N_geom geometric passes per level; 0 = off
+  geom_pass_iterations: 1       # red-black iterations within one geometric pass
   depth_normal_consistency: true  # GC: the depth-normal consistency term L_cons
   refine: true                  # Ref: the global refiner after every level
   # Matching cost: bilateral-weighted NCC, 11x11 window, stride 2.

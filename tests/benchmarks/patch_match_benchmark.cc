@@ -62,12 +62,12 @@ std::string MetricsJson(const eval::MetricsAccumulator& m) {
 int Run(int argc, char** argv) {
   cli::Args args(argc, argv,
                  {"data", "frames", "backend", "downscale", "config", "scales", "planar", "geom", "json",
-                  "streams", "sequence", "preview"},
+                  "streams", "sequence", "preview", "set"},
                  {"no-gc", "quiet"});
   if (args.Help()) {
     std::cout << "usage: patch_match_benchmark [--data DIR] [--sequence kitti_odometry_04] [--frames A:B]\n"
                  "  [--backend cpu|cuda] [--downscale 0|1|2] [--config FILE] [--scales N] [--planar N]\n"
-                 "  [--geom N] [--no-gc] [--streams N] [--json OUT]\n";
+                 "  [--geom N] [--no-gc] [--streams N] [--set key=value,...] [--preview DIR] [--json OUT]\n";
     return 0;
   }
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
@@ -87,6 +87,19 @@ int Run(int argc, char** argv) {
   if (args.Has("config")) {
     const io::Config config = io::Config::Load(args.Get("config"));
     config.Read("patch_match", &options);
+  }
+  if (args.Has("set")) {
+    // --set "key=value,key=value": patch_match keys, for parameter sweeps.
+    std::string yaml = "patch_match:\n";
+    std::stringstream items(args.Get("set"));
+    for (std::string item; std::getline(items, item, ',');) {
+      const size_t eq = item.find('=');
+      if (eq == std::string::npos) throw cli::UsageError("--set: expected key=value, got '" + item + "'");
+      yaml += "  " + item.substr(0, eq) + ": " + item.substr(eq + 1) + "\n";
+    }
+    const io::Config config = io::Config::FromString(yaml, "--set");
+    config.Read("patch_match", &options);
+    config.CheckNoUnusedKeys();
   }
   if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &options.backend)) {
     throw cli::UsageError("--backend: expected cpu or cuda");

@@ -235,10 +235,10 @@ struct PatchMatch::Impl {
     } else {
       Timer timer;
       pass.iteration = options.num_photo_iterations + options.num_planar_iterations +
-                       stage.geom_index - 1;
+                       (stage.geom_index - 1) * options.geom_pass_iterations;
       pass.geometric = true;
       pass.consistency = options.depth_normal_consistency;
-      backend->Iterate(task, pass, 1, stage_index - 1);
+      backend->Iterate(task, pass, options.geom_pass_iterations, stage_index - 1);
       backend->Synchronize(task);
       AddTime(&PatchMatchStats::geometric, timer.Seconds());
     }

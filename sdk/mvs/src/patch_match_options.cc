@@ -35,6 +35,7 @@ bool PatchMatchOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GE(num_photo_iterations, 1);
   URBANMVS_CHECK_OPTION_GE(num_planar_iterations, 0);
   URBANMVS_CHECK_OPTION_GE(num_geom_iterations, 0);
+  URBANMVS_CHECK_OPTION_GE(geom_pass_iterations, 1);
   URBANMVS_CHECK_OPTION_GT(sigma_spatial, 0.f);
   URBANMVS_CHECK_OPTION_GT(sigma_color, 0.f);
   URBANMVS_CHECK_OPTION(good_threshold > 0.f && good_threshold < 2.f, good_threshold,

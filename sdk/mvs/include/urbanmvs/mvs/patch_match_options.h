@@ -31,6 +31,7 @@ struct PatchMatchOptions {
   int num_photo_iterations = 3;    // N_photo per level
   int num_planar_iterations = 3;   // N_planar per level (ACMP planar priors); 0 disables them
   int num_geom_iterations = 2;     // N_geom geometric passes per level over the whole sequence; 0 disables
+  int geom_pass_iterations = 1;    // red-black iterations within one geometric pass (ACMM's code runs 3), >= 1
   bool depth_normal_consistency = true;  // GC: L_cons in the geometric passes
   bool refine = true;              // Ref: the global refiner after each level (needs a refiner)
 
@@ -88,6 +89,7 @@ void VisitFields(PatchMatchOptions& o, Visitor& v) {
   v("num_photo_iterations", o.num_photo_iterations);
   v("num_planar_iterations", o.num_planar_iterations);
   v("num_geom_iterations", o.num_geom_iterations);
+  v("geom_pass_iterations", o.geom_pass_iterations);
   v("depth_normal_consistency", o.depth_normal_consistency);
   v("refine", o.refine);
   v("sigma_spatial", o.sigma_spatial);
