@@ -232,6 +232,7 @@ std::vector<FusedBatch> StreamingFusion::Impl::Advance(int horizon, bool all) {
     Retire(window.front());
     window.pop_front();
   }
+  stats.frames_held = static_cast<int>(window.size());
   return batches;
 }
 
@@ -404,6 +405,7 @@ void StreamingFusion::RestoreState(const std::string& state) {
   impl_->last_frame = s.last_frame;
   impl_->finished = s.finished;
   impl_->stats = s.stats;
+  impl_->stats.frames_held = static_cast<int>(impl_->window.size());
 }
 
 }  // namespace urbanmvs::fusion

@@ -53,8 +53,9 @@ struct FusionStats {
   // reference pixel or as a consumed source pixel.
   int64_t input_pixels = 0;
   int64_t covered_pixels = 0;
-  int64_t points = 0;  // fused points emitted
-  double seconds = 0;  // wall clock spent fusing references
+  int64_t points = 0;   // fused points emitted
+  double seconds = 0;   // wall clock spent fusing references
+  int frames_held = 0;  // frames in the window now (at most 2 * window_radius)
 
   // covered_pixels / input_pixels: the share of the estimated pixels that the cloud represents.
   double Completeness() const {
