@@ -62,3 +62,4 @@ patch_match:
   random_seed: 0                # counter-based random numbers: same seed, same result
   num_threads: 0                # CPU threads; 0 = all cores
   gpu_streams: 4                # CUDA: frames processed concurrently
+  cuda_exact_arithmetic: false  # CUDA: bit-identical to the CPU reference (3x slower; tests, debugging)

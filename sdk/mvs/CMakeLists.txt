@@ -4,12 +4,13 @@ set(mvs_sources
   src/consistency_filter.cc src/frame_view_builder.cc src/patch_match.cc src/patch_match_options.cc src/planar_prior.cc
   src/schedule.cc src/source_views.cc src/cpu/cpu_backend.cc)
 if(URBANMVS_HAVE_CUDA)
-  list(APPEND mvs_sources src/cuda/cuda_backend.cc src/cuda/patch_match_kernels.cu)
+  list(APPEND mvs_sources src/cuda/cuda_backend.cc src/cuda/patch_match_kernels.cu
+    src/cuda/patch_match_kernels_exact.cu)
 else()
   list(APPEND mvs_sources src/cuda_unavailable.cc)
 endif()
 urbanmvs_add_library(mvs SOURCES ${mvs_sources} PUBLIC_DEPS urbanmvs::core PRIVATE_DEPS urbanmvs::gpu)
 if(URBANMVS_HAVE_CUDA)
-  # No fused multiply-adds: the kernels then round exactly like the CPU reference (see hd/math.h).
-  set_source_files_properties(src/cuda/patch_match_kernels.cu PROPERTIES COMPILE_OPTIONS --fmad=false)
+  # The exact kernel set: no fused multiply-adds, so it rounds exactly like the CPU reference (hd/math.h).
+  set_source_files_properties(src/cuda/patch_match_kernels_exact.cu PROPERTIES COMPILE_OPTIONS --fmad=false)
 endif()

@@ -6,7 +6,7 @@ namespace urbanmvs::mvs::internal {
 
 impl::FrameView BuildFrameView(const LevelTask& task, const FrameViewParts& parts) {
   impl::FrameView v;
-  v.ref = {parts.ref_image, task.K.width, task.K.height, parts.ref_pitch};
+  v.ref = {parts.ref_image, task.K.width, task.K.height, parts.ref_pitch, parts.ref_texture};
   v.ref_mask = parts.ref_mask;
   v.K0 = task.K;
   v.num_sources = static_cast<int>(task.sources.size());
@@ -14,7 +14,8 @@ impl::FrameView BuildFrameView(const LevelTask& task, const FrameViewParts& part
     const SourceLink& s = task.sources[i];
     impl::SourceView& sv = v.src[i];
     impl::SetSourceGeometry(sv, task.K, s.K, s.T_src_ref);
-    sv.image = {parts.sources[i].image, s.K.width, s.K.height, parts.sources[i].pitch};
+    sv.image = {parts.sources[i].image, s.K.width, s.K.height, parts.sources[i].pitch,
+                parts.sources[i].texture};
     sv.mask = parts.sources[i].mask;
     sv.depth = parts.sources[i].depth;
   }

@@ -15,11 +15,13 @@ struct SourceParts {
   int pitch = 0;  // bytes per image row
   const uint8_t* mask = nullptr;
   const float* depth = nullptr;
+  unsigned long long texture = 0;  // CUDA texture object over `image` (0 on the CPU)
 };
 
 struct FrameViewParts {
   const uint8_t* ref_image = nullptr;
   int ref_pitch = 0;  // bytes per image row
+  unsigned long long ref_texture = 0;
   const uint8_t* ref_mask = nullptr;
   std::vector<SourceParts> sources;  // in task.sources order
   impl::Plane* planes = nullptr;

@@ -41,7 +41,8 @@ struct CudaFrame {
 
 class CudaBackend final : public Backend {
  public:
-  explicit CudaBackend(const PatchMatchOptions& options) {
+  explicit CudaBackend(const PatchMatchOptions& options)
+      : kernels_(options.cuda_exact_arithmetic ? kernels::ExactKernels() : kernels::DefaultKernels()) {
     gpu::RequireCudaDevice();
     // Keep freed blocks in the pool: frames come and go with the same sizes.
     cudaMemPool_t pool;
@@ -50,7 +51,7 @@ class CudaBackend final : public Backend {
     UMVS_CUDA_CHECK(cudaMemPoolSetAttribute(pool, cudaMemPoolAttrReleaseThreshold, &threshold));
     streams_.resize(std::max(1, options.gpu_streams));
     for (auto& s : streams_) UMVS_CUDA_CHECK(cudaStreamCreateWithFlags(&s, cudaStreamNonBlocking));
-    kernels::Configure();
+    kernels_.configure();
   }
 
   ~CudaBackend() override {
@@ -96,7 +97,7 @@ class CudaBackend final : public Backend {
       dev.depth = depth.data();
       dev.normal = normal.data();
     }
-    kernels::Initialize(view, dev, step, stream);
+    kernels_.initialize(view, dev, step, stream);
     InitializeCosts(task, view, nullptr);
     UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));  // the seed buffers die here
   }
@@ -110,7 +111,7 @@ class CudaBackend final : public Backend {
       p.coarse = frames_.at(task.frame).levels.at(task.level + 1).planes.data();
     }
     const impl::FrameView view = View(task, fine, -1);
-    kernels::Upsample(view, p, stream);
+    kernels_.upsample(view, p, stream);
     InitializeCosts(task, view, nullptr);
     const size_t n = NumPixels(task);
     fine.upsampled = DeviceBuffer<impl::Plane>(n, stream);
@@ -135,7 +136,7 @@ class CudaBackend final : public Backend {
         p.color = color;
         p.step = PassStep(it, color);
         p.perturbation = pass.perturbation * PerturbationScale(it);
-        kernels::Update(view, p, stream);
+        kernels_.update(view, p, stream);
       }
     }
   }
@@ -145,7 +146,7 @@ class CudaBackend final : public Backend {
     CudaLevel& level = Level(task);
     if (level.upsampled.empty()) return;
     const impl::FrameView view = View(task, level, -1);
-    kernels::RestoreDetails(view, level.upsampled.data(), level.upsampled_costs.data(), margin, stream);
+    kernels_.restore_details(view, level.upsampled.data(), level.upsampled_costs.data(), margin, stream);
     level.upsampled = DeviceBuffer<impl::Plane>();
     level.upsampled_costs = DeviceBuffer<float>();
   }
@@ -159,7 +160,7 @@ class CudaBackend final : public Backend {
     const size_t n = static_cast<size_t>(cw) * ch;
     DeviceBuffer<impl::SupportPoint> points(n, stream);
     DeviceBuffer<uint8_t> found(n, stream);
-    kernels::SupportPoints(view, cell, threshold, cw, ch, points.data(), found.data(), stream);
+    kernels_.support_points(view, cell, threshold, cw, ch, points.data(), found.data(), stream);
     std::vector<impl::SupportPoint> host_points(n);
     std::vector<uint8_t> host_found(n);
     points.Download(host_points.data(), n, stream);
@@ -181,7 +182,7 @@ class CudaBackend final : public Backend {
     level.priors.Upload(priors.data(), n, stream);
     const impl::FrameView view = View(task, level, -1);
     DeviceBuffer<uint8_t> adopted(n, stream);
-    kernels::AdoptPriors(view, adopt_threshold, adopted.data(), stream);
+    kernels_.adopt_priors(view, adopt_threshold, adopted.data(), stream);
     InitializeCosts(task, view, adopted.data());
     UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));  // `priors` (host) and `adopted` die here
   }
@@ -193,7 +194,7 @@ class CudaBackend final : public Backend {
     CudaLevel& level = Level(task);
     const int n = static_cast<int>(NumPixels(task));
     DeviceBuffer<float> depth(n, stream);
-    kernels::DepthOfPlanes(level.planes.data(), depth.data(), n, stream);
+    kernels_.depth_of_planes(level.planes.data(), depth.data(), n, stream);
     UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
     std::lock_guard<std::mutex> lock(mutex_);
     frames_.at(task.frame).published[stage] = std::move(depth);
@@ -297,7 +298,7 @@ class CudaBackend final : public Backend {
   }
 
   void InitializeCosts(const LevelTask& task, const impl::FrameView& view, const uint8_t* only) {
-    kernels::InitializeCost(view, only, Stream(task));
+    kernels_.initialize_cost(view, only, Stream(task));
   }
 
   CudaLevel& Allocate(const LevelTask& task) {
@@ -326,6 +327,7 @@ class CudaBackend final : public Backend {
     const DeviceImageU8& image = ref.pyramid.at(task.level);
     parts.ref_image = image.data();
     parts.ref_pitch = static_cast<int>(image.pitch());
+    parts.ref_texture = image.texture();
     parts.ref_mask = task.level < static_cast<int>(ref.masks.size()) ? ref.masks[task.level].data() : nullptr;
     for (const SourceLink& s : task.sources) {
       const CudaFrame& src = frames_.at(s.frame);
@@ -333,6 +335,7 @@ class CudaBackend final : public Backend {
       SourceParts sp;
       sp.image = simg.data();
       sp.pitch = static_cast<int>(simg.pitch());
+      sp.texture = simg.texture();
       sp.mask = task.level < static_cast<int>(src.masks.size()) ? src.masks[task.level].data() : nullptr;
       if (source_stage >= 0) {
         const auto it = src.published.find(source_stage);
@@ -347,6 +350,7 @@ class CudaBackend final : public Backend {
     return BuildFrameView(task, parts);
   }
 
+  const kernels::KernelSet& kernels_;
   std::vector<cudaStream_t> streams_;
   std::mutex mutex_;
   std::map<int, CudaFrame> frames_;

@@ -1,7 +1,12 @@
 // The PatchMatch kernels: one thread per pixel, each calling the shared per-pixel code of impl/.
 // Thread blocks are 32 x 4; checkerboard passes map thread x to every other pixel of a row. The reference
 // patch of each thread lives in shared memory in a strided layout (StridedRefPatch) to keep registers for the
-// per-view costs.
+// per-view costs. This file builds the default kernel set; patch_match_kernels_exact.cu builds it again with
+// UMVS_EXACT_ARITHMETIC (and --fmad=false) as the set that is bit-identical to the CPU backend.
+#ifndef UMVS_KERNEL_SET_NAME
+#define UMVS_KERNEL_SET_NAME DefaultKernels
+#endif
+
 #include "cuda/patch_match_kernels.h"
 #include "urbanmvs/cuda/check.h"
 
@@ -87,8 +92,6 @@ dim3 PixelGrid(int width, int height) {
   return dim3((width + kBlockX - 1) / kBlockX, (height + kBlockY - 1) / kBlockY);
 }
 
-}  // namespace
-
 void Configure() {
   UMVS_CUDA_CHECK(cudaFuncSetAttribute(UpdateKernel<4>, cudaFuncAttributeMaxDynamicSharedMemorySize,
                                        static_cast<int>(kPatchSharedBytes)));
@@ -149,6 +152,14 @@ void AdoptPriors(const impl::FrameView& f, float threshold, uint8_t* adopted, cu
 void DepthOfPlanes(const impl::Plane* planes, float* depth, int n, cudaStream_t stream) {
   DepthOfPlanesKernel<<<(n + 255) / 256, 256, 0, stream>>>(planes, depth, n);
   UMVS_CUDA_CHECK_LAUNCH();
+}
+
+}  // namespace
+
+const KernelSet& UMVS_KERNEL_SET_NAME() {
+  static const KernelSet set = {Configure,      Initialize,    InitializeCost, Upsample, Update,
+                                RestoreDetails, SupportPoints, AdoptPriors,    DepthOfPlanes};
+  return set;
 }
 
 }  // namespace urbanmvs::mvs::internal::kernels

@@ -1,8 +1,14 @@
-// Reading 8-bit grey images from the per-pixel code, the same arithmetic on the CPU and in CUDA kernels
-// (through the read-only data cache there). Intensities are returned in 0..255 as floats.
+// Reading 8-bit grey images from the per-pixel code. Intensities are returned in 0..255 as floats.
+// Bilinear interpolation: in software (clamp-to-edge) on the CPU and in the CUDA kernels built with
+// UMVS_EXACT_ARITHMETIC (bit-identical to the CPU); through the texture unit (8-bit interpolation weights)
+// in the default CUDA kernels, which is about 3x faster.
 #pragma once
 
 #include "urbanmvs/hd/hd.h"
+
+#if defined(__CUDACC__)
+#include <cuda_runtime.h>
+#endif
 
 
 namespace urbanmvs::mvs::impl {
@@ -12,6 +18,7 @@ struct ImageSampler {
   int width = 0;
   int height = 0;
   int pitch = 0;
+  unsigned long long texture = 0;  // cudaTextureObject_t over the same memory (device only; CPU: 0)
 
   UMVS_HD float At(int x, int y) const {
     x = x < 0 ? 0 : (x >= width ? width - 1 : x);
@@ -23,9 +30,10 @@ struct ImageSampler {
 #endif
   }
 
-  // Software bilinear interpolation (clamp-to-edge) on both backends, so that they compute bit-identical
-  // costs (see hd/math.h for why that matters).
   UMVS_HD float Bilinear(float u, float v) const {
+#if defined(__CUDA_ARCH__) && !defined(UMVS_EXACT_ARITHMETIC)
+    return tex2D<float>(static_cast<cudaTextureObject_t>(texture), u + 0.5f, v + 0.5f) * 255.f;
+#else
     const float fu = floorf(u), fv = floorf(v);
     int x0 = static_cast<int>(fu), y0 = static_cast<int>(fv);
     const float a = u - fu, b = v - fv;
@@ -36,6 +44,7 @@ struct ImageSampler {
     y1 = y1 < 0 ? 0 : (y1 >= height ? height - 1 : y1);
     const float p00 = Texel(x0, y0), p10 = Texel(x1, y0), p01 = Texel(x0, y1), p11 = Texel(x1, y1);
     return (1.f - b) * ((1.f - a) * p00 + a * p10) + b * ((1.f - a) * p01 + a * p11);
+#endif
   }
 
  private:

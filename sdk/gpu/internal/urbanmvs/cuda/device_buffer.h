@@ -66,7 +66,8 @@ class DeviceBuffer {
   cudaStream_t stream_ = nullptr;
 };
 
-// A pitched 8-bit image on the device (rows aligned for coalesced reads).
+// A pitched 8-bit image on the device with a texture object over the same memory (bilinear filtering,
+// clamp-to-edge, normalized-float reads: tex2D returns value / 255).
 class DeviceImageU8 {
  public:
   DeviceImageU8() = default;
@@ -75,6 +76,20 @@ class DeviceImageU8 {
     UMVS_CUDA_CHECK(cudaMallocPitch(reinterpret_cast<void**>(&data_), &pitch_, width, height));
     UMVS_CUDA_CHECK(cudaMemcpy2DAsync(data_, pitch_, host, width, width, height,
                                       cudaMemcpyHostToDevice, stream));
+    cudaResourceDesc res{};
+    res.resType = cudaResourceTypePitch2D;
+    res.res.pitch2D.devPtr = data_;
+    res.res.pitch2D.desc = cudaCreateChannelDesc<unsigned char>();
+    res.res.pitch2D.width = width;
+    res.res.pitch2D.height = height;
+    res.res.pitch2D.pitchInBytes = pitch_;
+    cudaTextureDesc tex{};
+    tex.addressMode[0] = cudaAddressModeClamp;
+    tex.addressMode[1] = cudaAddressModeClamp;
+    tex.filterMode = cudaFilterModeLinear;
+    tex.readMode = cudaReadModeNormalizedFloat;
+    tex.normalizedCoords = 0;
+    UMVS_CUDA_CHECK(cudaCreateTextureObject(&texture_, &res, &tex, nullptr));
   }
   ~DeviceImageU8() { Release(); }
   DeviceImageU8(const DeviceImageU8&) = delete;
@@ -84,6 +99,7 @@ class DeviceImageU8 {
     if (this != &o) {
       Release();
       data_ = std::exchange(o.data_, nullptr);
+      texture_ = std::exchange(o.texture_, 0);
       pitch_ = o.pitch_;
       width_ = o.width_;
       height_ = o.height_;
@@ -93,17 +109,21 @@ class DeviceImageU8 {
 
   const uint8_t* data() const { return data_; }
   size_t pitch() const { return pitch_; }
+  cudaTextureObject_t texture() const { return texture_; }
   int width() const { return width_; }
   int height() const { return height_; }
 
  private:
   void Release() noexcept {
+    if (texture_ != 0) cudaDestroyTextureObject(texture_);
     if (data_ != nullptr) cudaFree(data_);
+    texture_ = 0;
     data_ = nullptr;
   }
 
   uint8_t* data_ = nullptr;
   size_t pitch_ = 0;
+  cudaTextureObject_t texture_ = 0;
   int width_ = 0;
   int height_ = 0;
 };

@@ -1,8 +1,9 @@
-// Elementary functions with one definition for the CPU and the GPU. The CPU's libm and CUDA's expf/logf/...
-// differ in the last bits; PatchMatch is chaotic (a one-ulp difference flips a comparison and the flip
-// propagates), so the per-pixel code uses these instead: only +, -, *, / and sqrt, which IEEE single
-// precision rounds identically everywhere (the CUDA kernels are compiled with --fmad=false, and x86-64 without
-// -mfma never fuses). Accuracy: relative error below 2e-7 (Exp, Log) and 2e-7 rad (Acos) over the ranges used.
+// Elementary functions of the per-pixel code. PatchMatch is chaotic: a one-ulp difference flips a comparison
+// and the flip propagates, so the CPU's libm and CUDA's expf/logf would make the backends diverge. These use
+// only +, -, *, / and sqrt, which IEEE single precision rounds identically everywhere (x86-64 without -mfma
+// never fuses; CUDA kernels built with UMVS_EXACT_ARITHMETIC also get --fmad=false): the CPU and those kernels
+// compute bit-identical results. The default CUDA kernels use the hardware's fast approximations instead.
+// Accuracy: relative error below 2e-7 (Exp, Log) and 2e-7 rad (Acos) over the ranges used.
 #pragma once
 
 #include <cstring>
@@ -34,6 +35,9 @@ UMVS_HD uint32_t FloatToBits(float f) {
 // e^x: x = n ln2 + r with |r| <= ln2 / 2 (Cody-Waite split of ln2), e^r by its Taylor polynomial of degree 7,
 // times 2^n built from the exponent bits. 0 below -87 (denormals are not needed here).
 UMVS_HD float Exp(float x) {
+#if defined(__CUDA_ARCH__) && !defined(UMVS_EXACT_ARITHMETIC)
+  return __expf(x);
+#endif
   if (!(x > -87.f)) return 0.f;
   if (x > 88.f) x = 88.f;
   const float n = floorf(x * 1.44269504f + 0.5f);
@@ -52,6 +56,9 @@ UMVS_HD float Exp(float x) {
 // ln x for x > 0 (-inf-like -1e30 for x <= 0): x = m 2^e with m in [sqrt(1/2), sqrt(2)), and
 // ln m = 2 atanh(s), s = (m - 1) / (m + 1), by its series up to s^11.
 UMVS_HD float Log(float x) {
+#if defined(__CUDA_ARCH__) && !defined(UMVS_EXACT_ARITHMETIC)
+  return x > 0.f ? __logf(x) : -1e30f;
+#endif
   if (!(x > 0.f)) return -1e30f;
   const uint32_t bits = FloatToBits(x);
   int e = static_cast<int>((bits >> 23) & 0xffu) - 127;
@@ -74,6 +81,9 @@ UMVS_HD float Log(float x) {
 // arccos x, x clamped to [-1, 1]: Abramowitz & Stegun 4.4.46, sqrt(1 - x) times a degree-7 polynomial on
 // [0, 1] (|error| <= 2e-8), mirrored for x < 0.
 UMVS_HD float Acos(float x) {
+#if defined(__CUDA_ARCH__) && !defined(UMVS_EXACT_ARITHMETIC)
+  return acosf(fminf(1.f, fmaxf(-1.f, x)));
+#endif
   const bool negative = x < 0.f;
   float a = negative ? -x : x;
   if (a > 1.f) a = 1.f;

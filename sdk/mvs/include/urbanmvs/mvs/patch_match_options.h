@@ -73,6 +73,10 @@ struct PatchMatchOptions {
   uint64_t random_seed = 0;        // key of the counter-based random numbers: same seed, same result
   int num_threads = 0;             // CPU backend threads; 0 = all cores
   int gpu_streams = 4;             // CUDA backend: frames processed concurrently, >= 1
+  // CUDA backend: compute bit-identically to the CPU reference (software interpolation, no fused
+  // multiply-add; about 3x slower). For tests and debugging; results of the default kernels differ from the
+  // CPU's only by the chaotic spread of last-bit differences, not in their statistics.
+  bool cuda_exact_arithmetic = false;
 
   bool Check(std::string* error) const;
 };
@@ -113,6 +117,7 @@ void VisitFields(PatchMatchOptions& o, Visitor& v) {
   v("random_seed", o.random_seed);
   v("num_threads", o.num_threads);
   v("gpu_streams", o.gpu_streams);
+  v("cuda_exact_arithmetic", o.cuda_exact_arithmetic);
 }
 
 }  // namespace urbanmvs::mvs
