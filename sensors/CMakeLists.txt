@@ -1,0 +1,90 @@
+# Seed providers (SLAM keypoints, the built-in KLT tracker, LiDAR Delaunay planes, stereo SGBM), the seed-quality
+# controls and the seed study. Sits on core, io (COLMAP/PLY readers, config), eval (occlusion filter, metrics,
+# scan split) and mvs (the study runs PatchMatch); OpenCV does the corner tracking and the stereo matching.
+urbanmvs_add_library(sensors
+  SOURCES
+    src/atomic_text.cc
+    src/densify.cc
+    src/keypoint_provider.cc
+    src/keypoint_projection.cc
+    src/keypoint_readers.cc
+    src/keypoint_tracker.cc
+    src/lidar_provider.cc
+    src/none_provider.cc
+    src/random.cc
+    src/registry.cc
+    src/seed_provider.cc
+    src/seed_quality.cc
+    src/seed_study.cc
+    src/stereo_depth.cc
+    src/stereo_provider.cc
+    src/study_plot.cc
+    src/tracked_keypoint_provider.cc
+    src/triangle_planes.cc
+    src/triangulation.cc
+  PUBLIC_DEPS urbanmvs::core urbanmvs::io urbanmvs::mvs
+  PRIVATE_DEPS urbanmvs::eval)
+
+# OpenCV. The GPU machines run another distribution without OpenCV, so by default its static archives are
+# linked (with the reference LAPACK/BLAS and the Fortran runtime they need). What stays shared is libtbb and
+# libGLX (no static archives exist): the target urbanmvs_runtime_libs copies every shared library the
+# `urbanmvs` executable needs beyond glibc and libstdc++ into <build>/runtime_libs, to carry along with
+# LD_LIBRARY_PATH (see sensors/README.md, "Running on another machine").
+option(URBANMVS_SENSORS_STATIC_OPENCV "Link OpenCV (and LAPACK/BLAS) statically into sensors where the archives exist" ON)
+set(sensors_opencv_modules calib3d video features2d flann imgproc core)
+set(sensors_opencv_libs ${OpenCV_LIBS})
+if(URBANMVS_SENSORS_STATIC_OPENCV)
+  set(static_ok ON)
+  set(static_archives)
+  foreach(module ${sensors_opencv_modules})
+    find_library(URBANMVS_OPENCV_${module}_STATIC NAMES libopencv_${module}.a)
+    mark_as_advanced(URBANMVS_OPENCV_${module}_STATIC)
+    if(NOT URBANMVS_OPENCV_${module}_STATIC)
+      set(static_ok OFF)
+    endif()
+    list(APPEND static_archives ${URBANMVS_OPENCV_${module}_STATIC})
+  endforeach()
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libgfortran.a OUTPUT_VARIABLE gfortran_a
+    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libquadmath.a OUTPUT_VARIABLE quadmath_a
+    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  # The reference LAPACK/BLAS (Debian keeps them in lapack/ and blas/; the top-level symlinks may be ATLAS).
+  find_library(URBANMVS_LAPACK_STATIC NAMES liblapack.a PATH_SUFFIXES lapack NO_DEFAULT_PATH
+    PATHS /usr/lib/x86_64-linux-gnu/lapack /usr/lib/lapack /usr/lib64 /usr/lib)
+  find_library(URBANMVS_BLAS_STATIC NAMES libblas.a NO_DEFAULT_PATH
+    PATHS /usr/lib/x86_64-linux-gnu/blas /usr/lib/blas /usr/lib64 /usr/lib)
+  find_library(URBANMVS_TBB_SHARED NAMES tbb)
+  find_library(URBANMVS_GLX_SHARED NAMES GLX)
+  find_library(URBANMVS_SENSORS_ZLIB_STATIC NAMES libz.a)
+  mark_as_advanced(URBANMVS_LAPACK_STATIC URBANMVS_BLAS_STATIC URBANMVS_TBB_SHARED URBANMVS_GLX_SHARED
+    URBANMVS_SENSORS_ZLIB_STATIC)
+  foreach(lib URBANMVS_LAPACK_STATIC URBANMVS_BLAS_STATIC URBANMVS_TBB_SHARED URBANMVS_GLX_SHARED
+              URBANMVS_SENSORS_ZLIB_STATIC)
+    if(NOT ${lib})
+      set(static_ok OFF)
+    endif()
+  endforeach()
+  if(NOT EXISTS "${gfortran_a}" OR NOT EXISTS "${quadmath_a}")
+    set(static_ok OFF)
+  endif()
+  if(static_ok)
+    set(sensors_opencv_libs
+      "-Wl,--start-group" ${static_archives} "-Wl,--end-group"
+      ${URBANMVS_LAPACK_STATIC} ${URBANMVS_BLAS_STATIC} ${gfortran_a} ${quadmath_a}
+      ${URBANMVS_TBB_SHARED} ${URBANMVS_GLX_SHARED} ${URBANMVS_SENSORS_ZLIB_STATIC} ${CMAKE_DL_LIBS})
+    message(STATUS "UrbanMVS sensors: OpenCV, LAPACK and BLAS linked statically (libtbb, libGLX shared)")
+  else()
+    message(STATUS "UrbanMVS sensors: static OpenCV archives not found, linking the shared libraries")
+  endif()
+endif()
+target_link_libraries(urbanmvs_sensors PRIVATE ${sensors_opencv_libs})
+target_include_directories(urbanmvs_sensors SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# The shared libraries `urbanmvs` needs beyond the C/C++ runtime, copied into <build>/runtime_libs.
+if(TARGET urbanmvs)
+  add_custom_target(urbanmvs_runtime_libs
+    COMMAND ${CMAKE_COMMAND} -DEXECUTABLE=$<TARGET_FILE:urbanmvs> -DDESTINATION=${CMAKE_BINARY_DIR}/runtime_libs
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CopyRuntimeLibs.cmake
+    DEPENDS urbanmvs
+    COMMENT "Copying the shared libraries of urbanmvs into ${CMAKE_BINARY_DIR}/runtime_libs")
+endif()

@@ -1,0 +1,68 @@
+// "lidar": the frame's LiDAR scan as seeds (the paper's LiDAR initialization). The scan
+// (Sequence::scans) is mapped into the camera with Sequence::T_camera_lidar and projected; per
+// pixel the nearest point is kept; the occlusion filter of the ground-truth protocol
+// (eval::OcclusionFilter: a point with a clearly nearer point in its window is hidden from the
+// camera) drops what the camera cannot see; the survivors, at their exact sub-pixel projections,
+// are Delaunay-triangulated into planes (TriangulateSamples) or densified.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "urbanmvs/sensors/seed_provider.h"
+#include "urbanmvs/sensors/triangle_planes.h"
+
+namespace urbanmvs::sensors {
+
+enum class LidarSeedMode {
+  kTriangles,  // Delaunay triangles -> planes (the paper)
+  kDensify,    // windows around each point, like keypoints (for comparisons)
+};
+const char* ToString(LidarSeedMode mode);  // "triangles", "densify"
+bool FromString(const std::string& text, LidarSeedMode* mode);
+
+struct LidarSeedOptions {
+  double min_depth = 0.5;   // metres (z-depth in the camera), points nearer are dropped, >= 0
+  double max_depth = 80.0;  // metres, > min_depth (the KITTI cap)
+  // Occlusion filter window, pixels, odd, >= 1 (1 = no filter); 0 =
+  // ScaledOcclusionWindow(camera.fx), the ground truth's 7 pixels at KITTI's focal length scaled to
+  // the camera (the same angle at any resolution).
+  int occlusion_window = 0;
+  // A point is dropped when a point of its window is nearer than occlusion_ratio times its depth,
+  // in (0, 1]. Looser than the ground truth's 0.9: the road far ahead changes depth fast from row
+  // to row, and a lost road seed costs more than a background seed that PatchMatch corrects.
+  double occlusion_ratio = 0.8;
+  LidarSeedMode mode = LidarSeedMode::kTriangles;
+  TrianglePlaneOptions triangles;  // section "triangles"
+  int window = 5;                  // kDensify: window side, pixels, odd, >= 1
+  SeedQualityOptions quality;
+
+  bool Check(std::string* error) const;
+};
+
+template <class V>
+void VisitFields(LidarSeedOptions& o, V& v) {
+  v("min_depth", o.min_depth);
+  v("max_depth", o.max_depth);
+  v("occlusion_window", o.occlusion_window);
+  v("occlusion_ratio", o.occlusion_ratio);
+  v("mode", o.mode);
+  v.Section("triangles", o.triangles);
+  v("window", o.window);
+  v.Section("quality", o.quality);
+}
+
+// Throws std::invalid_argument with Check()'s message. Prepare() throws InputError(sequence.source,
+// ...) when the sequence has no scans or no LiDAR extrinsic.
+std::unique_ptr<SeedProvider> MakeLidarSeedProvider(const LidarSeedOptions& options = {});
+
+// The ground-truth protocol's occlusion window (7 pixels at a 721.5-pixel focal length, KITTI's)
+// for a camera of focal length fx: 2 * round(3 * fx / 721.5) + 1, at least 3.
+int ScaledOcclusionWindow(double fx);
+
+// The visible LiDAR samples of one camera: nearest point per pixel at its sub-pixel projection,
+// occlusion filtered. Exposed for tests and tools.
+SparseDepth LidarSamples(const LidarScan& scan, const Pose& T_camera_lidar,
+                         const PinholeCamera& camera, const LidarSeedOptions& options = {});
+
+}  // namespace urbanmvs::sensors

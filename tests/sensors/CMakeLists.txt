@@ -1,0 +1,15 @@
+# The seed providers and the seed study. The synthetic street (sensor_street.cc) is shared by the binaries.
+add_library(urbanmvs_sensors_test_street STATIC sensor_street.cc)
+target_link_libraries(urbanmvs_sensors_test_street PUBLIC urbanmvs::sim urbanmvs::core)
+
+urbanmvs_add_test(sensors_test
+  SOURCES densify_test.cc keypoint_io_test.cc keypoint_provider_test.cc keypoint_tracker_test.cc
+          lidar_provider_test.cc registry_test.cc seed_quality_test.cc stereo_test.cc triangle_planes_test.cc
+  DEPS urbanmvs::sensors urbanmvs::sim urbanmvs::io urbanmvs_sensors_test_street
+  TIMEOUT 600)
+
+# PatchMatch on the synthetic street with and without LiDAR seeds (CPU, reduced schedule).
+urbanmvs_add_test(sensors_patch_match_test SOURCES seeded_patch_match_test.cc
+  DEPS urbanmvs::sensors urbanmvs::mvs urbanmvs::sim urbanmvs_sensors_test_street
+  TIMEOUT 900)
+
