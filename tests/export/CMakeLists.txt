@@ -1,0 +1,11 @@
+# Map export: PCD read back through PCL, LAS through a reader written in the test, PLY through io.
+if(URBANMVS_BUILD_EXPORT)
+  urbanmvs_add_test(export_test SOURCES export_test.cc
+    DEPS urbanmvs::export urbanmvs::map urbanmvs::io yaml-cpp)
+  # PCL's reader, linked like the export layer links its writer (see sdk/export/CMakeLists.txt).
+  foreach(pcl_target ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
+    target_link_libraries(export_test PRIVATE $<TARGET_LINKER_FILE:${pcl_target}>)
+  endforeach()
+  target_include_directories(export_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(export_test PRIVATE ${PCL_DEFINITIONS})
+endif()
