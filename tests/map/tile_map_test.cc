@@ -110,6 +110,7 @@ TEST(TileMap, TilesPartitionThePoints) {
   EXPECT_EQ(total, cloud.size());  // nothing lost
   EXPECT_EQ(found, expected);      // nothing duplicated, every voxel where it belongs
   EXPECT_EQ(map.stats().points_inserted, 20000);
+  EXPECT_EQ(map.stats().voxels, static_cast<int64_t>(expected.size()));
   EXPECT_EQ(map.stats().tiles, 36);  // x and y tiles -2..3 (the 60 m border belongs to tile 3)
   EXPECT_EQ(map.TileOf({20.0, -0.001, 0}), (TileId{1, -1}));
   fs::remove_all(dir);
@@ -192,6 +193,7 @@ TEST(TileMap, MemoryBudgetHolds) {
   EXPECT_GT(reference.stats().resident_bytes, 4 * budget);  // the budget did bind
   EXPECT_GT(bounded.stats().flushes, 10);
   EXPECT_GT(bounded.stats().reloads, 5);  // the way back revisits evicted tiles
+  EXPECT_EQ(bounded.stats().voxels, reference.stats().voxels);
   ExpectSameTiles(AllTiles(bounded), AllTiles(reference));
   // And once committed, the files hold the same.
   bounded.Finalize(30);

@@ -138,6 +138,7 @@ void TileMap::Impl::Open(OpenMode mode) {
     r.committed_file = t.file;
     tiles.emplace(t.id, std::move(r));
     keep.push_back(t.file);
+    stats.voxels += static_cast<int64_t>(t.voxels);
   }
   if (!m.state_file.empty()) {
     const std::string path = Path(m.state_file);
@@ -341,6 +342,7 @@ void TileMap::Insert(const PointCloud& cloud) {
     TileRecord& r = it->second;
     if (created) s.stats.tiles++;
     if (!r.memory) s.Load(id, r);
+    const size_t voxels_before = r.memory->size();
     const double x0 = id.x * s.options.tile_size, y0 = id.y * s.options.tile_size;
     r.memory->Reserve(r.memory->size() + (end - begin));
     for (size_t k = begin; k < end; ++k) {
@@ -359,6 +361,7 @@ void TileMap::Insert(const PointCloud& cloud) {
         sum.color_count++;
       }
     }
+    s.stats.voxels += static_cast<int64_t>(r.memory->size() - voxels_before);
     r.dirty = true;
     r.last_touch = ++s.touch_clock;
     s.SetResident(r);

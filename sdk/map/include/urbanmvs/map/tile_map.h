@@ -58,6 +58,7 @@ struct TileMapStats {
   int64_t points_inserted = 0;  // since the map was opened (a resumed map counts from the resume)
   int64_t tiles = 0;            // tiles that hold voxels (in memory or on disk)
   int64_t tiles_in_memory = 0;
+  int64_t voxels = 0;         // voxels of the whole map (in memory or on disk)
   int64_t flushes = 0;        // tile files written (evictions, checkpoints, the final flush)
   int64_t reloads = 0;        // evicted tiles read back because new points fell into them
   int64_t bytes_written = 0;  // tile files only
