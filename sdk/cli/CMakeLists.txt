@@ -8,8 +8,10 @@ add_executable(urbanmvs main.cc commands.cc
   info_command.cc
   eval_command.cc
   simulate_command.cc
-  depth_command.cc)
+  depth_command.cc
+  seed_study_command.cc)
 target_link_libraries(urbanmvs PRIVATE urbanmvs_cli_args urbanmvs::io urbanmvs::sim urbanmvs::eval
   urbanmvs::mvs)
+target_link_libraries(urbanmvs PRIVATE urbanmvs::sensors)
 urbanmvs_set_warnings(urbanmvs)
 install(TARGETS urbanmvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

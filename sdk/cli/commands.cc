@@ -7,6 +7,7 @@ int RunInfo(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunDepth(int argc, char** argv);
+int RunSeedStudy(int argc, char** argv);
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
@@ -14,6 +15,7 @@ const std::vector<Command>& Commands() {
       {"simulate", "render the synthetic street with exact ground truth (KITTI layout)", RunSimulate},
       {"eval", "depth metrics of predicted depth maps against ground truth (BASELINES.md)", RunEval},
       {"depth", "PatchMatch depth and normal maps of a dataset's frames", RunDepth},
+      {"seed-study", "RMSE vs number of seeds per provider, scored on held-out LiDAR (CSV + plot)", RunSeedStudy},
   };
   return commands;
 }

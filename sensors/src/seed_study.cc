@@ -13,6 +13,7 @@
 #include "urbanmvs/eval/metrics_accumulator.h"
 #include "urbanmvs/eval/scan_split.h"
 #include "urbanmvs/mvs/patch_match.h"
+#include "urbanmvs/sensors/lidar_provider.h"
 
 namespace urbanmvs::sensors {
 
@@ -48,7 +49,9 @@ bool SeedStudyOptions::Check(std::string* error) const {
       *error = StrCat("seed_fraction: must be in (0, 1) (is ", seed_fraction, ")");
     return false;
   }
-  if (!ground_truth.Check(error)) {
+  eval::LidarDepthOptions gt = ground_truth;
+  if (gt.occlusion_window == 0) gt.occlusion_window = 7;  // auto: any odd window passes the check
+  if (!gt.Check(error)) {
     if (error != nullptr) *error = "ground_truth." + *error;
     return false;
   }
@@ -86,8 +89,10 @@ StudyData SplitSequence(const Sequence& sequence, const SeedStudyOptions& option
                         options.seed + f.index);
     d.seed_sequence.scans[i] = split.seed_points;
     d.eval_mask.push_back(split.eval_mask);
-    d.gt.push_back(eval::GroundTruthFromLidar(sequence.scans[i], sequence.T_camera_lidar, f.camera,
-                                              options.ground_truth));
+    eval::LidarDepthOptions gt = options.ground_truth;
+    if (gt.occlusion_window == 0) gt.occlusion_window = ScaledOcclusionWindow(f.camera.fx);
+    d.gt.push_back(
+        eval::GroundTruthFromLidar(sequence.scans[i], sequence.T_camera_lidar, f.camera, gt));
   }
   return d;
 }
@@ -242,6 +247,10 @@ std::string SeedStudyCsv(const std::vector<SeedStudyRun>& runs) {
 
 void WriteSeedStudyCsv(const std::string& path, const std::vector<SeedStudyRun>& runs) {
   internal::WriteTextAtomically(path, SeedStudyCsv(runs));
+}
+
+void WriteSeedStudyConfig(const std::string& path, const std::string& yaml) {
+  internal::WriteTextAtomically(path, yaml);
 }
 
 }  // namespace urbanmvs::sensors

@@ -35,7 +35,14 @@ struct SeedStudyOptions {
   // Fraction of each scan's pixels reserved for seeding, in (0, 1); the rest is the evaluation set.
   double seed_fraction = 0.5;
   uint64_t seed = 2026;  // key of the scan split and of the seed subsets
-  eval::LidarDepthOptions ground_truth;
+  // The ground-truth protocol (BASELINES.md). occlusion_window 0 = ScaledOcclusionWindow(fx) of
+  // each frame's camera: 7 pixels at KITTI's full resolution, 3 at half resolution (the same
+  // angle).
+  eval::LidarDepthOptions ground_truth = [] {
+    eval::LidarDepthOptions o;
+    o.occlusion_window = 0;
+    return o;
+  }();
   eval::EvalOptions metrics;
 
   bool Check(std::string* error) const;
@@ -46,6 +53,8 @@ template <class V>
 void VisitFields(SeedStudyOptions& o, V& v) {
   v("seed_fraction", o.seed_fraction);
   v("seed", o.seed);
+  v("gt_occlusion_window", o.ground_truth.occlusion_window);
+  v("gt_max_depth", o.ground_truth.max_depth);
 }
 
 // One PatchMatch run of the sweep.
@@ -86,6 +95,8 @@ Sequence DownsampleSequence(const Sequence& sequence, int factor);
 // frames,seconds.
 std::string SeedStudyCsv(const std::vector<SeedStudyRun>& runs);
 void WriteSeedStudyCsv(const std::string& path, const std::vector<SeedStudyRun>& runs);
+// The effective options of a study (YAML text, e.g. from io::ConfigWriter), written atomically.
+void WriteSeedStudyConfig(const std::string& path, const std::string& yaml);
 
 // The figure: RMSE (left) and Abs Rel (right) against seeds per frame (log axis, the unseeded
 // baseline at "0"), one line per provider (colour) and noise level (line style), with a legend and

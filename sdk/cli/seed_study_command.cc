@@ -1,0 +1,238 @@
+// urbanmvs seed-study DATASET [--config FILE] [--frames A:B] [--downscale N] [--backend cpu|cuda]
+// [--out DIR]: PatchMatch with a sweep of seed counts and noise levels per seed provider, scored
+// against held-out LiDAR ground truth; writes a CSV and the paper's figure "RMSE vs number of input
+// depth values".
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "args.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/io/config.h"
+#include "urbanmvs/io/dataset.h"
+#include "urbanmvs/mvs/patch_match.h"
+#include "urbanmvs/sensors/keypoint_provider.h"
+#include "urbanmvs/sensors/seed_study.h"
+
+namespace fs = std::filesystem;
+
+namespace urbanmvs::cli {
+namespace {
+
+const char kUsage[] =
+    "usage: urbanmvs seed-study DATASET [--config FILE] [--frames A:B] [--downscale N] [--backend "
+    "cpu|cuda]\n"
+    "                           [--providers lidar,keypoints] [--counts "
+    "0,100,300,1000,3000,10000,all]\n"
+    "                           [--noise 0,5] [--seed-fraction 0.5] [--keypoints PATH] [--seed S] "
+    "[--out DIR]\n"
+    "\n"
+    "How the number and the quality of seeds change PatchMatch (the paper's \"RMSE vs number of "
+    "input\n"
+    "depth values\"). Each frame's LiDAR scan is split pixel-aware into a seed part "
+    "(--seed-fraction of its\n"
+    "pixels) and an evaluation part; LiDAR seeds come from the seed part only, and every run is "
+    "scored on\n"
+    "the evaluation part (ground truth of the full scan, BASELINES.md protocol), so no run is "
+    "scored on its\n"
+    "own seeds. One unseeded run (count 0), then per provider, noise level and count one seeded "
+    "run.\n"
+    "\n"
+    "Writes DIR/seed_study.csv (one row per run, rewritten after each run), DIR/seed_study.png "
+    "(RMSE and\n"
+    "Abs Rel against seeds per frame) and DIR/seed_study.yaml (the effective options).\n"
+    "\n"
+    "  --config FILE       YAML with dataset:, patch_match:, seeds: (provider options, e.g. "
+    "seeds.lidar)\n"
+    "                      and seed_study: (seed_fraction, seed, gt_occlusion_window, "
+    "gt_max_depth) sections\n"
+    "  --frames A:B        frame numbers A to B inclusive (A: = to the end)\n"
+    "  --downscale N       1 (default), 2, 4 or 8: images and cameras at 1/N resolution (CPU "
+    "runs)\n"
+    "  --backend B         cpu or cuda (overrides the config)\n"
+    "  --providers LIST    seed providers to sweep (default lidar,keypoints; see below)\n"
+    "  --counts LIST       seeds per frame; 0 = the unseeded run, all = every seed (default\n"
+    "                      0,100,300,1000,3000,10000,all)\n"
+    "  --noise LIST        depth noise levels added to the seeds, percent of depth (default 0)\n"
+    "  --seed-fraction F   share of each scan's pixels reserved for seeds, in (0, 1) (default "
+    "0.5)\n"
+    "  --keypoints PATH    the keypoints provider's file or folder (default: seeds.keypoints.path, "
+    "else\n"
+    "                      DATASET/colmap_sparse)\n"
+    "  --seed S            key of the scan split and the seed subsets (default 2026)\n"
+    "  --out DIR           output folder (default seed_study)\n"
+    "  --quiet             warnings and errors only\n"
+    "\n"
+    "providers: ";
+
+std::vector<std::string> SplitList(const std::string& flag, const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    if (item.empty()) throw UsageError("--" + flag + ": empty item in '" + text + "'");
+    items.push_back(item);
+  }
+  if (items.empty()) throw UsageError("--" + flag + ": empty list");
+  return items;
+}
+
+double ParseNumber(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0')
+    throw UsageError("--" + flag + ": not a number: '" + text + "'");
+  return x;
+}
+
+std::vector<int> ParseCounts(const std::string& text) {
+  std::vector<int> counts;
+  for (const std::string& item : SplitList("counts", text)) {
+    if (item == "all") {
+      counts.push_back(-1);
+      continue;
+    }
+    const double x = ParseNumber("counts", item);
+    if (x < 0 || x != static_cast<int>(x)) {
+      throw UsageError("--counts: expected whole numbers >= 0 or 'all', got '" + item + "'");
+    }
+    counts.push_back(static_cast<int>(x));
+  }
+  return counts;
+}
+
+std::string RunTable(const std::vector<sensors::SeedStudyRun>& runs) {
+  std::string table =
+      "provider            count  noise%  seeds/frame  seeded%    RMSE  AbsRel  compl  frames\n";
+  char line[256];
+  for (const sensors::SeedStudyRun& r : runs) {
+    std::snprintf(line, sizeof(line), "%-18s %6s %7.2f %12.0f %8.2f %7.3f %7.4f %6.3f %7d\n",
+                  r.provider.c_str(),
+                  r.requested_count < 0 ? "all" : std::to_string(r.requested_count).c_str(),
+                  r.noise_percent, r.mean_samples, 100 * r.mean_seeded_fraction, r.metrics.rmse,
+                  r.metrics.abs_rel, r.metrics.completeness, r.frames);
+    table += line;
+  }
+  return table;
+}
+
+}  // namespace
+
+int RunSeedStudy(int argc, char** argv) {
+  const Args args(argc, argv,
+                  {"config", "frames", "downscale", "backend", "providers", "counts", "noise",
+                   "seed-fraction", "keypoints", "seed", "out"},
+                  {"quiet"});
+  if (args.Help()) {
+    std::cout << kUsage << sensors::SeedProviderNames() << "\n";
+    return 0;
+  }
+  if (args.Positional().size() != 1) throw UsageError("expected one DATASET (see --help)");
+  if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
+  const std::string path = args.Positional()[0];
+
+  const io::Config config =
+      args.Has("config") ? io::Config::Load(args.Get("config")) : io::Config();
+  io::DatasetOptions dataset;
+  sensors::SeedStudyOptions study;
+  config.Read("dataset", &dataset);
+  config.Read("patch_match", &study.patch_match);
+  config.Read("seed_study", &study);
+
+  const auto range = args.GetRange("frames", {dataset.first_frame, dataset.last_frame});
+  dataset.first_frame = range.first;
+  dataset.last_frame = range.second;
+  if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &study.patch_match.backend)) {
+    throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
+  }
+  const int downscale = args.GetInt("downscale", 1);
+  if (downscale != 1 && downscale != 2 && downscale != 4 && downscale != 8) {
+    throw UsageError("--downscale: expected 1, 2, 4 or 8, got " + std::to_string(downscale));
+  }
+  study.counts = ParseCounts(args.Get("counts", "0,100,300,1000,3000,10000,all"));
+  study.noise_percent.clear();
+  for (const std::string& n : SplitList("noise", args.Get("noise", "0"))) {
+    study.noise_percent.push_back(ParseNumber("noise", n));
+  }
+  study.seed_fraction = args.GetDouble("seed-fraction", study.seed_fraction);
+  if (args.Has("seed")) {
+    const int seed = args.GetInt("seed", 0);
+    if (seed < 0) throw UsageError("--seed: must be >= 0");
+    study.seed = static_cast<uint64_t>(seed);
+  }
+  if (std::string error; !study.Check(&error)) throw UsageError(error);
+
+  // Providers, with their options from the config's seeds.<name> sections.
+  const std::vector<std::string> names =
+      SplitList("providers", args.Get("providers", "lidar,keypoints"));
+  std::vector<sensors::StudyProvider> providers;
+  bool needs_right = false;
+  for (const std::string& name : names) {
+    if (name == "none")
+      throw UsageError("--providers: 'none' is the count-0 run; list seeded providers only");
+    needs_right |= name == "stereo";
+    if (name == "keypoints") {
+      sensors::KeypointSeedOptions k;
+      config.Read("seeds.keypoints", &k);
+      if (args.Has("keypoints")) k.path = args.Get("keypoints");
+      if (k.path.empty()) {
+        const fs::path colmap = fs::path(path) / "colmap_sparse";
+        if (!fs::is_directory(colmap)) {
+          throw UsageError(
+              "the keypoints provider needs --keypoints PATH or seeds.keypoints.path (" + path +
+              " has no colmap_sparse/; tracked_keypoints needs no file)");
+        }
+        k.path = colmap.string();
+      }
+      providers.push_back({name, sensors::MakeKeypointSeedProvider(k)});
+    } else {
+      providers.push_back({name, sensors::CreateSeedProvider(name, config)});
+    }
+  }
+  config.CheckNoUnusedKeys();
+
+  dataset.load_scans = true;
+  dataset.load_right = dataset.load_right || needs_right;
+  Sequence sequence = io::ReadDataset(path, dataset);
+  if (sequence.frames.empty()) throw InputError(path, "no frames in the requested range");
+  if (downscale > 1) sequence = sensors::DownsampleSequence(sequence, downscale);
+
+  const fs::path out = args.Get("out", "seed_study");
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InputError(out.string(), "cannot create the folder: " + ec.message());
+  const std::string csv = (out / "seed_study.csv").string();
+  const std::string png = (out / "seed_study.png").string();
+  {
+    io::ConfigWriter writer;
+    writer.Add("dataset", dataset);
+    writer.Add("patch_match", study.patch_match);
+    writer.Add("seed_study", study);
+    sensors::WriteSeedStudyConfig(
+        (out / "seed_study.yaml").string(),
+        StrCat("# urbanmvs seed-study ", path, " --downscale ", downscale, "\n", writer.str()));
+  }
+
+  const PinholeCamera& camera = sequence.frames[0].camera;
+  LogInfo(StrCat("seed-study: ", sequence.size(), " frames of ", camera.width, "x", camera.height,
+                 " from ", path, ", backend ", mvs::ToString(study.patch_match.backend), ", ",
+                 providers.size(), " provider(s), seed fraction ", study.seed_fraction));
+  std::string caption = "data: " + path;
+  if (path.find("kitti") != std::string::npos || path.find("KITTI") != std::string::npos) {
+    caption += " - KITTI (Geiger et al., IJRR 2013), CC BY-NC-SA 3.0";
+  }
+  std::vector<sensors::SeedStudyRun> done;
+  const std::vector<sensors::SeedStudyRun> runs =
+      sensors::RunSeedStudy(sequence, providers, study, [&](const sensors::SeedStudyRun& run) {
+        done.push_back(run);
+        sensors::WriteSeedStudyCsv(csv, done);
+      });
+  sensors::WriteSeedStudyPlot(png, runs, caption);
+  std::cout << RunTable(runs);
+  std::printf("wrote %s, %s\n", csv.c_str(), png.c_str());
+  return 0;
+}
+
+}  // namespace urbanmvs::cli
