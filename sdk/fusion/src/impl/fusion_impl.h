@@ -13,7 +13,7 @@
 namespace urbanmvs::fusion::impl {
 
 // The most sources a reference can have (2 * FusionOptions::window_radius).
-UMVS_HD_CONST int kMaxSources = 16;
+inline constexpr int kMaxSources = 16;
 
 struct ViewMaps {
   hd::Intrinsics K;

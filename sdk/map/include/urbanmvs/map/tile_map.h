@@ -16,6 +16,21 @@
 //
 // Voxels are aligned to the map origin and tile_size is a whole multiple of voxel_size, so every
 // voxel lies in exactly one tile: the tiles partition the map.
+//
+// A resumable fusion -> map loop (what `--resume` does):
+//
+//   map::TileMap tile_map(out_dir, map_options, map_frame, resume ? OpenMode::kResume
+//                                                                 : OpenMode::kCreate);
+//   fusion::StreamingFusion fusion(fusion_options);
+//   if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());
+//   for (int i = tile_map.next_frame(); i < n; ++i) {      // PatchMatch from there on
+//     for (auto& b : fusion.Push(i, frames.Load(i), std::move(maps_i))) tile_map.Insert(b.cloud);
+//     if ((i + 1) % 100 == 0) tile_map.Checkpoint(i + 1, fusion.SaveState());
+//   }
+//   for (auto& b : fusion.Finish()) tile_map.Insert(b.cloud);
+//   tile_map.Finalize(n);
+//
+// The map then equals, voxel for voxel, the map of a run that never stopped (given the same maps).
 #pragma once
 
 #include <cstddef>
