@@ -1,0 +1,165 @@
+// The refiner's kernels: one thread per pixel, 32 x 8 blocks (a block's 9x9 neighbourhoods overlap,
+// so neighbour reads mostly hit L1), each kernel a thin wrapper around one routine of impl/.
+#include <cub/device/device_scan.cuh>
+
+#include "cuda/refine_kernels.h"
+#include "impl/graph_impl.h"
+#include "impl/solver_impl.h"
+#include "urbanmvs/cuda/check.h"
+
+namespace urbanmvs::refine::internal::kernels {
+namespace {
+
+constexpr int kBlockX = 32, kBlockY = 8;
+
+dim3 Grid(const impl::LevelView& v) {
+  return dim3((v.p.width + kBlockX - 1) / kBlockX, (v.p.height + kBlockY - 1) / kBlockY);
+}
+
+__device__ __forceinline__ int PixelIndex(const impl::LevelView& v) {
+  const int x = blockIdx.x * kBlockX + threadIdx.x;
+  const int y = blockIdx.y * kBlockY + threadIdx.y;
+  return x < v.p.width && y < v.p.height ? y * v.p.width + x : -1;
+}
+
+__global__ void InitializeKernel(const impl::LevelView v) {
+  const int i = PixelIndex(v);
+  if (i >= 0) impl::InitializePixel(v, i);
+}
+
+__global__ void BuildEdgesKernel(const impl::LevelView v) {
+  const int i = PixelIndex(v);
+  if (i >= 0) impl::BuildEdges(v, i);
+}
+
+__global__ void RobustStartKernel(const impl::LevelView v) {
+  const int i = PixelIndex(v);
+  if (i >= 0) impl::RobustStart(v, i);
+}
+
+__global__ void CountInEdgesKernel(const impl::LevelView v) {
+  const int i = PixelIndex(v);
+  if (i >= 0) impl::CountInEdges(v, i);
+}
+
+__global__ void FillInEdgesKernel(const impl::LevelView v) {
+  const int i = PixelIndex(v);
+  if (i >= 0) impl::FillInEdges(v, i);
+}
+
+__global__ void ComputeStepsKernel(const impl::LevelView v) {
+  const int i = PixelIndex(v);
+  if (i >= 0) impl::ComputeSteps(v, i);
+}
+
+__global__ void DualKernel(const impl::LevelView v, const impl::IterationParams it) {
+  const int i = PixelIndex(v);
+  if (i >= 0) impl::DualUpdate(v, it, i);
+}
+
+__global__ void PrimalKernel(const impl::LevelView v, const impl::IterationParams it) {
+  const int i = PixelIndex(v);
+  if (i >= 0) impl::PrimalUpdate(v, it, i);
+}
+
+__global__ void OutputKernel(const impl::LevelView v) {
+  const int i = PixelIndex(v);
+  if (i >= 0) impl::OutputPixel(v, i);
+}
+
+// Block sum in shared memory, then one atomic per block.
+__global__ void EnergyKernel(const impl::LevelView v, double* sum) {
+  __shared__ double partial[kBlockX * kBlockY];
+  const int t = threadIdx.y * kBlockX + threadIdx.x;
+  const int i = PixelIndex(v);
+  partial[t] = i >= 0 ? static_cast<double>(impl::PixelEnergy(v, i)) : 0.0;
+  __syncthreads();
+  for (int stride = kBlockX * kBlockY / 2; stride > 0; stride >>= 1) {
+    if (t < stride) partial[t] += partial[t + stride];
+    __syncthreads();
+  }
+  if (t == 0) atomicAdd(sum, partial[0]);
+}
+
+__global__ void CountNodesKernel(const impl::LevelView v, unsigned int* count) {
+  const int i = PixelIndex(v);
+  const bool node = i >= 0 && impl::IsNode(v, i);
+  const unsigned int ballot = __ballot_sync(0xffffffffu, node);
+  if ((threadIdx.x & 31) == 0 && ballot != 0u)
+    atomicAdd(count, static_cast<unsigned int>(__popc(ballot)));
+}
+
+const dim3 kBlock(kBlockX, kBlockY);
+
+}  // namespace
+
+void Initialize(const impl::LevelView& v, cudaStream_t stream) {
+  InitializeKernel<<<Grid(v), kBlock, 0, stream>>>(v);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+void BuildEdges(const impl::LevelView& v, cudaStream_t stream) {
+  BuildEdgesKernel<<<Grid(v), kBlock, 0, stream>>>(v);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+void RobustStart(const impl::LevelView& v, cudaStream_t stream) {
+  RobustStartKernel<<<Grid(v), kBlock, 0, stream>>>(v);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+void CountInEdges(const impl::LevelView& v, cudaStream_t stream) {
+  CountInEdgesKernel<<<Grid(v), kBlock, 0, stream>>>(v);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+size_t ScanTempBytes(int n) {
+  size_t bytes = 0;
+  UMVS_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, bytes,
+                                                static_cast<const uint32_t*>(nullptr),
+                                                static_cast<uint32_t*>(nullptr), n + 1));
+  return bytes;
+}
+
+void ScanInEdges(const impl::LevelView& v, void* temp, size_t temp_bytes, cudaStream_t stream) {
+  UMVS_CUDA_CHECK(
+      cub::DeviceScan::ExclusiveSum(temp, temp_bytes, v.in_count, v.in_start, v.n + 1, stream));
+}
+
+void FillInEdges(const impl::LevelView& v, cudaStream_t stream) {
+  FillInEdgesKernel<<<Grid(v), kBlock, 0, stream>>>(v);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+void ComputeSteps(const impl::LevelView& v, cudaStream_t stream) {
+  ComputeStepsKernel<<<Grid(v), kBlock, 0, stream>>>(v);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+void Iterate(const impl::LevelView& v, const impl::IterationParams* schedule, int iterations,
+             cudaStream_t stream) {
+  for (int k = 0; k < iterations; ++k) {
+    DualKernel<<<Grid(v), kBlock, 0, stream>>>(v, schedule[k]);
+    PrimalKernel<<<Grid(v), kBlock, 0, stream>>>(v, schedule[k]);
+  }
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+void Energy(const impl::LevelView& v, double* sum, cudaStream_t stream) {
+  UMVS_CUDA_CHECK(cudaMemsetAsync(sum, 0, sizeof(double), stream));
+  EnergyKernel<<<Grid(v), kBlock, 0, stream>>>(v, sum);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+void CountNodes(const impl::LevelView& v, unsigned int* count, cudaStream_t stream) {
+  UMVS_CUDA_CHECK(cudaMemsetAsync(count, 0, sizeof(unsigned int), stream));
+  CountNodesKernel<<<Grid(v), kBlock, 0, stream>>>(v, count);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+void Output(const impl::LevelView& v, cudaStream_t stream) {
+  OutputKernel<<<Grid(v), kBlock, 0, stream>>>(v);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
+}  // namespace urbanmvs::refine::internal::kernels

@@ -1,0 +1,263 @@
+// Setting up one solve, per pixel: the variables from the input planes, the similarity graph (Rossi
+// et al.: per pixel the strongest neighbours of a search window, weighted by patch similarity and
+// distance, normalized to sum 1), the starting point, the incoming-edge lists and the diagonal
+// preconditioner. The order of the passes, each over all pixels: InitializePixel, BuildEdges,
+// RobustStart, CountInEdges, (exclusive scan of in_count into in_start), FillInEdges, ComputeSteps.
+#pragma once
+
+#include "impl/level_view_impl.h"
+
+namespace urbanmvs::refine::impl {
+
+// Variables and data term of pixel i from its input plane and cost. A pixel without an estimate
+// (depth 0, negative or not finite) is not a node: it takes no part in the solve and keeps its
+// plane. A node whose depth lies outside [min_depth, max_depth] has confidence 0 (the regulariser
+// decides its value).
+UMVS_HD void InitializePixel(const LevelView& v, int i) {
+  const Plane pl = v.planes[i];
+  const float d = pl.depth;
+  if (!(d > 0.f) || !(d < 3.0e38f)) {
+    v.rho_hat[i] = 0.f;
+    v.conf[i] = 0.f;
+    v.x[i] = {0.f, 0.f, 0.f, 0.f};
+    v.xbar[i] = v.x[i];
+    return;
+  }
+  const float rho_hat = 1.f / d;
+  const bool in_range = d >= v.p.min_depth && d <= v.p.max_depth;
+  // fmaxf(NaN, 0) = 0: a NaN cost gives confidence 0.
+  const float c = in_range ? fminf(1.f, fmaxf(0.f, 1.f - v.costs[i])) : 0.f;
+  const float rho = fminf(v.p.rho_max, fmaxf(v.p.rho_min, rho_hat));
+  const int u = i % v.p.width, y = i / v.p.width;
+  const hd::Vec2f g = GradientFromNormal(v.p, {pl.nx, pl.ny, pl.nz}, rho, static_cast<float>(u),
+                                         static_cast<float>(y));
+  v.rho_hat[i] = rho_hat;
+  v.conf[i] = c;
+  v.x[i] = {rho, g.x, g.y, rho};
+  v.xbar[i] = v.x[i];
+}
+
+UMVS_HD float Intensity(const LevelView& v, int x, int y) {
+  x = x < 0 ? 0 : (x >= v.p.width ? v.p.width - 1 : x);
+  y = y < 0 ? 0 : (y >= v.p.height ? v.p.height - 1 : y);
+  return v.image[static_cast<long long>(y) * v.image_pitch + x] * (1.f / 255.f);
+}
+
+// The out-edges of node i: among the window's nodes, the max_degree of largest log-weight
+// -SSD(patch_i, patch_j) / (2 sigma_int^2) - |x_i - x_j|^2 / (2 sigma_spatial^2) (ties: the earlier
+// offset), without those below min_relative_weight of the best, normalized to sum 1 (computed
+// relative to the best, so no weight underflows). Stored in window-offset order, with zero duals.
+UMVS_HD void BuildEdges(const LevelView& v, int i) {
+  const int w = v.p.width, h = v.p.height, n = v.n;
+  for (int k = 0; k < kMaskWords; ++k) v.mask[k * n + i] = 0u;
+  if (!IsNode(v, i)) {
+    v.degree[i] = 0;
+    return;
+  }
+  const int u0 = i % w, v0 = i / w;
+  const int R = v.p.window_radius, P = v.p.patch_radius, D = v.p.max_degree;
+  float top_log[kMaxDegree];
+  int top_bit[kMaxDegree];
+  int count = 0;
+  for (int dy = -R; dy <= R; ++dy) {
+    const int vj = v0 + dy;
+    if (vj < 0 || vj >= h) continue;
+    for (int dx = -R; dx <= R; ++dx) {
+      const int uj = u0 + dx;
+      if ((dx == 0 && dy == 0) || uj < 0 || uj >= w) continue;
+      if (!IsNode(v, vj * w + uj)) continue;
+      float ssd = 0.f;
+      for (int ty = -P; ty <= P; ++ty) {
+        for (int tx = -P; tx <= P; ++tx) {
+          const float diff = Intensity(v, u0 + tx, v0 + ty) - Intensity(v, uj + tx, vj + ty);
+          ssd += diff * diff;
+        }
+      }
+      const float lw = -ssd * v.p.inv_two_sigma_intensity2 -
+                       static_cast<float>(dx * dx + dy * dy) * v.p.inv_two_sigma_spatial2;
+      // Insert into the list sorted by decreasing log-weight (stable: earlier offsets win ties).
+      int pos = count < D ? count : D;
+      if (pos == D && !(lw > top_log[D - 1])) continue;
+      if (count < D) ++count;
+      while (pos > 0 && lw > top_log[pos - 1]) {
+        if (pos < D) {
+          top_log[pos] = top_log[pos - 1];
+          top_bit[pos] = top_bit[pos - 1];
+        }
+        --pos;
+      }
+      top_log[pos] = lw;
+      top_bit[pos] = OffsetBit(dx, dy, R);
+    }
+  }
+  int kept = 0;
+  float sum = 0.f;
+  for (int k = 0; k < count; ++k) {
+    const float rel = top_log[k] - top_log[0];
+    if (rel < v.p.min_log_weight) break;
+    top_log[k] = expf(rel);
+    sum += top_log[k];
+    ++kept;
+  }
+  // Window-offset order: sort the kept edges by mask bit (insertion sort of <= 32 entries).
+  for (int a = 1; a < kept; ++a) {
+    const float lw = top_log[a];
+    const int bit = top_bit[a];
+    int b = a;
+    while (b > 0 && top_bit[b - 1] > bit) {
+      top_log[b] = top_log[b - 1];
+      top_bit[b] = top_bit[b - 1];
+      --b;
+    }
+    top_log[b] = lw;
+    top_bit[b] = bit;
+  }
+  const int side = 2 * R + 1;
+  for (int s = 0; s < D; ++s) {
+    const int e = s * n + i;
+    if (s < kept) {
+      const int bit = top_bit[s];
+      v.code[e] = EncodeOffset(bit % side - R, bit / side - R);
+      v.edges[e] = {0, 0, 0, FloatToHalf(top_log[s] / sum)};
+      v.mask[(bit >> 5) * n + i] |= 1u << (bit & 31);
+    } else {
+      v.code[e] = EncodeOffset(0, 0);
+      v.edges[e] = {0, 0, 0, 0};
+    }
+  }
+  v.degree[i] = static_cast<uint8_t>(kept);
+}
+
+// Slot of the edge with window offset `bit` among pixel k's edges (they are stored in offset
+// order), or -1.
+UMVS_HD int EdgeSlot(const LevelView& v, int k, int bit) {
+  const int word = bit >> 5;
+  const uint32_t m = v.mask[word * v.n + k];
+  if (!((m >> (bit & 31)) & 1u)) return -1;
+  int slot = PopCount(m & ((1u << (bit & 31)) - 1u));
+  for (int q = 0; q < word; ++q) slot += PopCount(v.mask[q * v.n + k]);
+  return slot;
+}
+
+// Visits the edges k -> i pointing at pixel i, in window-offset order: fn(edge slot index e = s * N
+// + k).
+template <class Fn>
+UMVS_HD void ForEachInEdge(const LevelView& v, int i, Fn&& fn) {
+  const int w = v.p.width, h = v.p.height, R = v.p.window_radius;
+  const int u0 = i % w, v0 = i / w;
+  for (int dy = -R; dy <= R; ++dy) {
+    const int vk = v0 - dy;
+    if (vk < 0 || vk >= h) continue;
+    for (int dx = -R; dx <= R; ++dx) {
+      const int uk = u0 - dx;
+      if ((dx == 0 && dy == 0) || uk < 0 || uk >= w) continue;
+      const int k = vk * w + uk;
+      const int slot = EdgeSlot(v, k, OffsetBit(dx, dy, R));
+      if (slot >= 0)
+        fn(static_cast<uint32_t>(slot) * static_cast<uint32_t>(v.n) + static_cast<uint32_t>(k));
+    }
+  }
+}
+
+UMVS_HD void CountInEdges(const LevelView& v, int i) {
+  uint32_t count = 0;
+  if (IsNode(v, i)) ForEachInEdge(v, i, [&](uint32_t) { ++count; });
+  v.in_count[i] = count;
+}
+
+UMVS_HD void FillInEdges(const LevelView& v, int i) {
+  if (!IsNode(v, i)) return;
+  uint32_t pos = v.in_start[i];
+  ForEachInEdge(v, i, [&](uint32_t e) { v.in_edge[pos++] = e; });
+}
+
+// Robust start: weighted median of the clipped input inverse depth over the pixel and its
+// neighbours, weights confidence * edge weight (the pixel itself with the weight of its strongest
+// edge). Weighted median of m <= kMaxDegree + 1 values (sorts them in place with their weights).
+UMVS_HD float WeightedMedian(float* value, float* weight, int m) {
+  for (int a = 1; a < m; ++a) {
+    const float x = value[a], y = weight[a];
+    int b = a;
+    while (b > 0 && value[b - 1] > x) {
+      value[b] = value[b - 1];
+      weight[b] = weight[b - 1];
+      --b;
+    }
+    value[b] = x;
+    weight[b] = y;
+  }
+  float total = 0.f;
+  for (int a = 0; a < m; ++a) total += weight[a];
+  float sum = 0.f;
+  for (int a = 0; a < m; ++a) {
+    sum += weight[a];
+    if (sum >= 0.5f * total) return value[a];
+  }
+  return value[m - 1];
+}
+
+// The starting point of the iterations, written to xbar: per component (rho, gx, gy), the weighted
+// median over the node and its graph neighbours of the initial values, weighted by confidence (+
+// 1e-3, so that all-zero confidence still gives the plain median) times edge weight (the node
+// itself with the weight of its strongest edge). The energy is convex, so the start only changes
+// how many iterations are needed: from here low-confidence outliers and their random normals are
+// already gone, and the iterations refine instead of first undoing them.
+UMVS_HD void RobustStart(const LevelView& v, int i) {
+  if (!IsNode(v, i)) return;
+  const int n = v.n, w = v.p.width, deg = v.degree[i];
+  float self_weight = deg == 0 ? 1.f : 0.f;
+  for (int s = 0; s < deg; ++s) self_weight = fmaxf(self_weight, HalfToFloat(v.edges[s * n + i].w));
+  float value[kMaxDegree + 1], weight[kMaxDegree + 1];
+  float out[3];
+  for (int c = 0; c < 3; ++c) {
+    const Node& xi = v.x[i];
+    value[0] = c == 0 ? xi.rho : (c == 1 ? xi.gx : xi.gy);
+    weight[0] = (v.conf[i] + 1e-3f) * self_weight;
+    for (int s = 0; s < deg; ++s) {
+      const int e = s * n + i;
+      const int j = i + DecodeDy(v.code[e]) * w + DecodeDx(v.code[e]);
+      const Node& xj = v.x[j];
+      value[s + 1] = c == 0 ? xj.rho : (c == 1 ? xj.gx : xj.gy);
+      weight[s + 1] = (v.conf[j] + 1e-3f) * HalfToFloat(v.edges[e].w);
+    }
+    out[c] = WeightedMedian(value, weight, deg + 1);
+  }
+  // The step scale is the start's inverse depth (inside the box, so > 0).
+  v.xbar[i] = {out[0], out[1], out[2], out[0]};
+}
+
+// Diagonal preconditioning (Pock & Chambolle, ICCV 2011, alpha = 1) of the operator K of the
+// energy, after scaling each node's variables by its step scale s_i (rho) and gradient_step_scale *
+// s_i (g), s_i the start's inverse depth: steps are then proportional to the inverse depth itself,
+// so the solver behaves the same at 5 m and at 80 m and in any depth unit. The primal steps T = s /
+// (column sum) are stored; the dual steps 1 / (row sum) are recomputed by DualUpdate from the edges
+// (they need no memory). Reads the start from xbar and makes it the current x.
+UMVS_HD void ComputeSteps(const LevelView& v, int i) {
+  if (!IsNode(v, i)) {
+    v.steps[i] = {0.f, 0.f, 0.f, 0.f};
+    return;
+  }
+  const int n = v.n;
+  const float si = v.xbar[i].scale, kappa = v.p.gradient_step_scale;
+  float sum_w = 0.f, sum_wdx = 0.f, sum_wdy = 0.f;
+  for (int s = 0; s < v.degree[i]; ++s) {
+    const int e = s * n + i;
+    const float wt = HalfToFloat(v.edges[e].w);
+    const int dx = DecodeDx(v.code[e]), dy = DecodeDy(v.code[e]);
+    sum_w += wt;
+    sum_wdx += wt * static_cast<float>(dx < 0 ? -dx : dx);
+    sum_wdy += wt * static_cast<float>(dy < 0 ? -dy : dy);
+  }
+  float sum_in = 0.f;
+  for (uint32_t k = v.in_start[i]; k < v.in_start[i + 1]; ++k)
+    sum_in += HalfToFloat(v.edges[v.in_edge[k]].w);
+  const float col_rho = v.p.lambda * (sum_w + sum_in);
+  const float col_gx = v.p.lambda * (sum_wdx + v.p.gamma * (sum_w + sum_in));
+  const float col_gy = v.p.lambda * (sum_wdy + v.p.gamma * (sum_w + sum_in));
+  // A node without edges (all neighbours without estimate) keeps its start: steps 0.
+  v.steps[i] = {col_rho > 0.f ? si / col_rho : 0.f, col_gx > 0.f ? kappa * si / col_gx : 0.f,
+                col_gy > 0.f ? kappa * si / col_gy : 0.f, 0.f};
+  v.x[i] = v.xbar[i];
+}
+
+}  // namespace urbanmvs::refine::impl

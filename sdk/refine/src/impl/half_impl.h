@@ -1,0 +1,71 @@
+// IEEE 754 binary16 storage for the refiner's per-edge state (weights and dual variables):
+// conversions that give bit-identical results on the host (software, round to nearest even) and on
+// the device (the hardware conversions), so the CPU reference and the CUDA kernels store exactly
+// the same values.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "urbanmvs/hd/hd.h"
+
+#if defined(__CUDACC__)
+#include <cuda_fp16.h>
+#endif
+
+namespace urbanmvs::refine::impl {
+
+UMVS_HD uint16_t FloatToHalf(float f) {
+#if defined(__CUDA_ARCH__)
+  return __half_as_ushort(__float2half_rn(f));
+#else
+  uint32_t x;
+  std::memcpy(&x, &f, sizeof(x));
+  const uint32_t sign = (x >> 16) & 0x8000u;
+  const uint32_t abs = x & 0x7fffffffu;
+  if (abs >= 0x7f800000u)
+    return static_cast<uint16_t>(sign | 0x7c00u | (abs > 0x7f800000u ? 0x200u : 0u));
+  if (abs >= 0x477ff000u)
+    return static_cast<uint16_t>(sign | 0x7c00u);               // >= 65520 rounds to infinity
+  if (abs < 0x38800000u) {                                      // below 2^-14: subnormal or 0
+    if (abs < 0x33000000u) return static_cast<uint16_t>(sign);  // below 2^-25: 0
+    const uint32_t mantissa = (abs & 0x7fffffu) | 0x800000u;
+    const uint32_t shift = 126u - (abs >> 23);  // 14..24: mantissa * 2^(e - 150) in units of 2^-24
+    uint32_t h = mantissa >> shift;
+    const uint32_t rest = mantissa & ((1u << shift) - 1u);
+    const uint32_t half = 1u << (shift - 1u);
+    if (rest > half || (rest == half && (h & 1u))) ++h;
+    return static_cast<uint16_t>(sign | h);
+  }
+  const uint32_t rounded = abs + 0xfffu + ((abs >> 13) & 1u);
+  return static_cast<uint16_t>(sign | ((rounded - 0x38000000u) >> 13));
+#endif
+}
+
+UMVS_HD float HalfToFloat(uint16_t h) {
+#if defined(__CUDA_ARCH__)
+  return __half2float(__ushort_as_half(h));
+#else
+  const uint32_t sign = static_cast<uint32_t>(h & 0x8000u) << 16;
+  const uint32_t exponent = (h >> 10) & 0x1fu;
+  const uint32_t mantissa = h & 0x3ffu;
+  uint32_t bits;
+  if (exponent == 0) {
+    const float magnitude = static_cast<float>(mantissa) * 5.9604644775390625e-8f;  // 2^-24, exact
+    std::memcpy(&bits, &magnitude, sizeof(bits));
+    bits |= sign;
+  } else if (exponent == 31) {
+    bits = sign | 0x7f800000u | (mantissa << 13);
+  } else {
+    bits = sign | ((exponent + 112u) << 23) | (mantissa << 13);
+  }
+  float f;
+  std::memcpy(&f, &bits, sizeof(f));
+  return f;
+#endif
+}
+
+// The value a float becomes once stored.
+UMVS_HD float RoundToHalf(float f) { return HalfToFloat(FloatToHalf(f)); }
+
+}  // namespace urbanmvs::refine::impl
