@@ -37,6 +37,13 @@ struct ImageSampler {
     const float fu = floorf(u), fv = floorf(v);
     int x0 = static_cast<int>(fu), y0 = static_cast<int>(fv);
     const float a = u - fu, b = v - fv;
+    if (x0 >= 0 && y0 >= 0 && x0 + 1 < width && y0 + 1 < height) {
+      // Inside: the four texels without clamping (same arithmetic as below).
+      const uint8_t* r0 = data + y0 * pitch + x0;
+      const uint8_t* r1 = r0 + pitch;
+      const float p00 = Load(r0), p10 = Load(r0 + 1), p01 = Load(r1), p11 = Load(r1 + 1);
+      return (1.f - b) * ((1.f - a) * p00 + a * p10) + b * ((1.f - a) * p01 + a * p11);
+    }
     int x1 = x0 + 1, y1 = y0 + 1;
     x0 = x0 < 0 ? 0 : (x0 >= width ? width - 1 : x0);
     x1 = x1 < 0 ? 0 : (x1 >= width ? width - 1 : x1);
@@ -48,11 +55,12 @@ struct ImageSampler {
   }
 
  private:
-  UMVS_HD float Texel(int x, int y) const {
+  UMVS_HD float Texel(int x, int y) const { return Load(data + y * pitch + x); }
+  UMVS_HD static float Load(const uint8_t* p) {
 #if defined(__CUDA_ARCH__)
-    return static_cast<float>(__ldg(data + y * pitch + x));
+    return static_cast<float>(__ldg(p));
 #else
-    return static_cast<float>(data[y * pitch + x]);
+    return static_cast<float>(*p);
 #endif
   }
 };

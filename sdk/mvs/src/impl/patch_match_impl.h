@@ -245,17 +245,22 @@ UMVS_HD float MatchingCost(const FrameView& f, const Patch& ref, const SourceVie
 #if defined(__CUDA_ARCH__)
 #pragma unroll
 #endif
-  for (int k = 0; k < kPatchSamples; ++k) {
-    const float dx = PatchOffset(k % kPatchSide), dy = PatchOffset(k / kPatchSide);
-    const float px = center.x + dx * H.m[0] + dy * H.m[1];
-    const float py = center.y + dx * H.m[3] + dy * H.m[4];
-    const float pz = center.z + dx * H.m[6] + dy * H.m[7];
-    const float inv_z = 1.f / pz;
-    const float v = s.image.Bilinear(px * inv_z, py * inv_z);
-    const float wv = ref.w(k) * v;
-    sws += wv;
-    swss += wv * v;
-    swrs += ref.wr(k) * v;
+  for (int ky = 0; ky < kPatchSide; ++ky) {
+    const float dy = PatchOffset(ky);
+    const float rx = center.x + dy * H.m[1], ry = center.y + dy * H.m[4], rz = center.z + dy * H.m[7];
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+    for (int kx = 0; kx < kPatchSide; ++kx) {
+      const float dx = PatchOffset(kx);
+      const float inv_z = 1.f / (rz + dx * H.m[6]);
+      const float v = s.image.Bilinear((rx + dx * H.m[0]) * inv_z, (ry + dx * H.m[3]) * inv_z);
+      const int k = ky * kPatchSide + kx;
+      const float wv = ref.w(k) * v;
+      sws += wv;
+      swss += wv * v;
+      swrs += ref.wr(k) * v;
+    }
   }
   const float mean = sws / ref.sum_w;
   const float var = swss / ref.sum_w - mean * mean;

@@ -7,10 +7,8 @@
 
 #if defined(__CUDACC__)
 #define UMVS_HD __host__ __device__ __forceinline__
-#define UMVS_HD_CONST __host__ __device__ constexpr
 #else
 #define UMVS_HD inline
-#define UMVS_HD_CONST constexpr
 #endif
 
 namespace urbanmvs::hd {
@@ -86,6 +84,6 @@ struct Rigid {
 UMVS_HD Vec3f Apply(const Rigid& T, Vec3f p) { return T.R * p + T.t; }
 UMVS_HD Vec3f ApplyInverse(const Rigid& T, Vec3f p) { return TransposeTimes(T.R, p - T.t); }
 
-UMVS_HD_CONST float kPi = 3.14159265358979f;
+constexpr float kPi = 3.14159265358979f;
 
 }  // namespace urbanmvs::hd
