@@ -5,7 +5,7 @@ target_link_libraries(urbanmvs_refine_test_scene PUBLIC urbanmvs::mvs urbanmvs::
 urbanmvs_set_warnings(urbanmvs_refine_test_scene)
 
 urbanmvs_add_test(refine_test
-  SOURCES graph_test.cc half_test.cc options_test.cc refine_synthetic_test.cc
+  SOURCES graph_test.cc half_test.cc options_test.cc refine_street_test.cc refine_synthetic_test.cc
   DEPS urbanmvs::refine urbanmvs_refine_test_scene urbanmvs::sim urbanmvs::gpu
   TIMEOUT 900)
 target_include_directories(refine_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/refine/src)
