@@ -34,9 +34,7 @@ TEST(PatchMatchKitti, HalfResolutionFrames10To14) {
   }
   // The KITTI configuration of the repository (configs/kitti.yaml) on the CPU.
   mvs::PatchMatchOptions options;
-  const char* source_dir = std::getenv("URBANMVS_SOURCE_DIR");
-  ASSERT_NE(source_dir, nullptr);
-  io::Config::Load(std::string(source_dir) + "/configs/kitti.yaml").Read("patch_match", &options);
+  io::Config::Load(testing::SourceDir() + "/configs/kitti.yaml").Read("patch_match", &options);
   options.backend = mvs::Backend::kCpu;
   mvs::PatchMatch pm(options);
   const std::vector<DepthNormalMaps> maps = pm.Run(seq);

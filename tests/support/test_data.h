@@ -8,11 +8,14 @@
 
 namespace urbanmvs::testing {
 
+// The repository's source tree (configs/, examples/): $URBANMVS_SOURCE_DIR, else the configured one.
+std::string SourceDir();
 // Root of the data folder (may not exist).
 std::string DataRoot();
 // DataRoot()/relative, or "" if it does not exist.
 std::string DataPath(const std::string& relative);
-// A fresh empty temporary directory for this test (removed at exit of the process).
+// A fresh empty temporary directory for this test (removed when the process exits, unless
+// URBANMVS_KEEP_TEST_FILES is set).
 std::string TempDir(const std::string& name);
 
 }  // namespace urbanmvs::testing
