@@ -2,6 +2,7 @@
 // [--out DIR]: PatchMatch with a sweep of seed counts and noise levels per seed provider, scored
 // against held-out LiDAR ground truth; writes a CSV and the paper's figure "RMSE vs number of input
 // depth values".
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -103,6 +104,16 @@ std::vector<int> ParseCounts(const std::string& text) {
   return counts;
 }
 
+// The seeds: section's own key (the provider a depth run uses); the study sweeps --providers
+// instead.
+struct SeedsSection {
+  std::string provider = "none";
+};
+template <class V>
+void VisitFields(SeedsSection& o, V& v) {
+  v("provider", o.provider);
+}
+
 std::string RunTable(const std::vector<sensors::SeedStudyRun>& runs) {
   std::string table =
       "provider            count  noise%  seeds/frame  seeded%    RMSE  AbsRel  compl  frames\n";
@@ -191,6 +202,21 @@ int RunSeedStudy(int argc, char** argv) {
       providers.push_back({name, sensors::CreateSeedProvider(name, config)});
     }
   }
+  // Sections of providers not swept (one config serves several runs) and seeds.provider are still
+  // checked.
+  for (const sensors::SeedProviderEntry& e : sensors::SeedProviders()) {
+    const std::string name = e.name;
+    if (std::find(names.begin(), names.end(), name) != names.end() || !config.Has("seeds." + name))
+      continue;
+    if (name == "keypoints") {
+      sensors::KeypointSeedOptions unused;
+      config.Read("seeds.keypoints", &unused);
+    } else {
+      sensors::CreateSeedProvider(name, config);
+    }
+  }
+  SeedsSection seeds_section;
+  config.Read("seeds", &seeds_section);
   config.CheckNoUnusedKeys();
 
   dataset.load_scans = true;

@@ -44,6 +44,11 @@ bool SeedStudyOptions::Check(std::string* error) const {
       return false;
     }
   }
+  if (unscored_edge_frames < 0) {
+    if (error != nullptr)
+      *error = StrCat("unscored_edge_frames: must be >= 0 (is ", unscored_edge_frames, ")");
+    return false;
+  }
   if (!(seed_fraction > 0 && seed_fraction < 1)) {
     if (error != nullptr)
       *error = StrCat("seed_fraction: must be in (0, 1) (is ", seed_fraction, ")");
@@ -131,7 +136,8 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
       source,
       [&](int frame, DepthNormalMaps&& maps) {
         progress.Advance();
-        if (maps.empty()) return;
+        const int margin = options.unscored_edge_frames;
+        if (maps.empty() || frame < margin || frame >= seq.size() - margin) return;
         metrics.Add(seq.frames[frame].name,
                     eval::ComputeDepthMetrics(maps.depth, data.gt[frame], options.metrics,
                                               data.eval_mask[frame]));
@@ -160,6 +166,11 @@ std::vector<SeedStudyRun> RunSeedStudy(const Sequence& sequence,
     throw std::invalid_argument("SeedStudyOptions: " + error);
   for (const StudyProvider& p : providers) {
     if (!p.provider) throw std::invalid_argument("RunSeedStudy: provider '" + p.name + "' is null");
+  }
+  if (2 * options.unscored_edge_frames >= sequence.size()) {
+    throw std::invalid_argument(StrCat("RunSeedStudy: unscored_edge_frames ",
+                                       options.unscored_edge_frames, " leaves none of the ",
+                                       sequence.size(), " frames to score"));
   }
   const StudyData data = SplitSequence(sequence, options);
   for (StudyProvider& p : providers) p.provider->Prepare(data.seed_sequence);

@@ -35,6 +35,11 @@ struct SeedStudyOptions {
   // Fraction of each scan's pixels reserved for seeding, in (0, 1); the rest is the evaluation set.
   double seed_fraction = 0.5;
   uint64_t seed = 2026;  // key of the scan split and of the seed subsets
+  // Frames at each end of the sequence that are reconstructed (they serve as sources) but not
+  // scored, >= 0. With forward motion the first frame's near road is seen by none of its sources
+  // (they are all ahead), so short windows are best scored without their ends. 0 scores every frame
+  // (BASELINES.md).
+  int unscored_edge_frames = 0;
   // The ground-truth protocol (BASELINES.md). occlusion_window 0 = ScaledOcclusionWindow(fx) of
   // each frame's camera: 7 pixels at KITTI's full resolution, 3 at half resolution (the same
   // angle).
@@ -53,6 +58,7 @@ template <class V>
 void VisitFields(SeedStudyOptions& o, V& v) {
   v("seed_fraction", o.seed_fraction);
   v("seed", o.seed);
+  v("unscored_edge_frames", o.unscored_edge_frames);
   v("gt_occlusion_window", o.ground_truth.occlusion_window);
   v("gt_max_depth", o.ground_truth.max_depth);
 }
@@ -78,7 +84,8 @@ struct StudyProvider {
 
 // Runs the sweep on `sequence` (frames with images, one scan per frame, the LiDAR extrinsic).
 // `on_run`, if set, is called after each run (progress, partial CSV). Throws std::invalid_argument
-// for bad options, InputError for missing sensor data, UnsupportedError if the backend cannot run.
+// for bad options (also when 2 * unscored_edge_frames >= the number of frames), InputError for
+// missing sensor data, UnsupportedError if the backend cannot run.
 std::vector<SeedStudyRun> RunSeedStudy(
     const Sequence& sequence, std::vector<StudyProvider>& providers,
     const SeedStudyOptions& options,
