@@ -13,3 +13,5 @@ if(TARGET urbanmvs_export)
   urbanmvs_add_benchmark(fusion_map_benchmark SOURCES fusion_map_benchmark.cc
     DEPS urbanmvs::fusion urbanmvs::map urbanmvs::export urbanmvs::sim urbanmvs_cli_args)
 endif()
+urbanmvs_add_benchmark(refine_benchmark SOURCES refine_benchmark.cc
+  DEPS urbanmvs::refine urbanmvs::sim urbanmvs::gpu urbanmvs_cli_args)

@@ -9,3 +9,9 @@ urbanmvs_add_test(refine_test
   DEPS urbanmvs::refine urbanmvs_refine_test_scene urbanmvs::sim urbanmvs::gpu
   TIMEOUT 900)
 target_include_directories(refine_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/refine/src)
+
+# Run on the GPU machine: CUDA against the CPU reference (skips with the reason where there is no GPU).
+urbanmvs_add_test(refine_cuda_test
+  SOURCES refine_cuda_test.cc
+  DEPS urbanmvs::refine urbanmvs_refine_test_scene urbanmvs::gpu
+  TIMEOUT 600)

@@ -8,6 +8,7 @@
 // the event recorded after each allocation and each use orders the next user after it.
 #include <cuda_runtime.h>
 
+#include <algorithm>
 #include <mutex>
 #include <vector>
 
@@ -56,7 +57,7 @@ struct CudaWorkspace {
     in_count = DeviceBuffer<uint32_t>(np + 1, stream);
     in_start = DeviceBuffer<uint32_t>(np + 1, stream);
     in_edge = DeviceBuffer<uint32_t>(ne, stream);
-    scan_temp = DeviceBuffer<uint8_t>(kernels::ScanTempBytes(n), stream);
+    scan_temp = DeviceBuffer<uint8_t>(std::max<size_t>(kernels::ScanTempBytes(n), 16), stream);
     energy = DeviceBuffer<double>(1, stream);
     nodes = DeviceBuffer<unsigned int>(1, stream);
     // The last count stays 0 forever: the scan's last entry is then the number of edges.

@@ -112,20 +112,25 @@ UMVS_HD void BuildEdges(const LevelView& v, int i) {
     top_log[b] = lw;
     top_bit[b] = bit;
   }
+  // Weights that round to 0 in binary16 (possible only with min_relative_weight near 0) are
+  // dropped: every stored edge has a positive weight, which the dual steps divide by.
   const int side = 2 * R + 1;
-  for (int s = 0; s < D; ++s) {
-    const int e = s * n + i;
-    if (s < kept) {
-      const int bit = top_bit[s];
-      v.code[e] = EncodeOffset(bit % side - R, bit / side - R);
-      v.edges[e] = {0, 0, 0, FloatToHalf(top_log[s] / sum)};
-      v.mask[(bit >> 5) * n + i] |= 1u << (bit & 31);
-    } else {
-      v.code[e] = EncodeOffset(0, 0);
-      v.edges[e] = {0, 0, 0, 0};
-    }
+  int degree = 0;
+  for (int k = 0; k < kept; ++k) {
+    const uint16_t weight = FloatToHalf(top_log[k] / sum);
+    if (weight == 0) continue;
+    const int e = degree * n + i;
+    const int bit = top_bit[k];
+    v.code[e] = EncodeOffset(bit % side - R, bit / side - R);
+    v.edges[e] = {0, 0, 0, weight};
+    v.mask[(bit >> 5) * n + i] |= 1u << (bit & 31);
+    ++degree;
   }
-  v.degree[i] = static_cast<uint8_t>(kept);
+  for (int s = degree; s < D; ++s) {
+    v.code[s * n + i] = EncodeOffset(0, 0);
+    v.edges[s * n + i] = {0, 0, 0, 0};
+  }
+  v.degree[i] = static_cast<uint8_t>(degree);
 }
 
 // Slot of the edge with window offset `bit` among pixel k's edges (they are stored in offset

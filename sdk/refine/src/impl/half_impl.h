@@ -42,10 +42,8 @@ UMVS_HD uint16_t FloatToHalf(float f) {
 #endif
 }
 
-UMVS_HD float HalfToFloat(uint16_t h) {
-#if defined(__CUDA_ARCH__)
-  return __half2float(__ushort_as_half(h));
-#else
+// Bit-exact binary16 -> float decoding (host).
+inline float HalfToFloatBits(uint16_t h) {
   const uint32_t sign = static_cast<uint32_t>(h & 0x8000u) << 16;
   const uint32_t exponent = (h >> 10) & 0x1fu;
   const uint32_t mantissa = h & 0x3ffu;
@@ -62,6 +60,22 @@ UMVS_HD float HalfToFloat(uint16_t h) {
   float f;
   std::memcpy(&f, &bits, sizeof(f));
   return f;
+}
+
+// All 65536 values, so that the CPU backend's hot loops decode with one load.
+struct HalfTable {
+  float value[65536];
+  HalfTable() {
+    for (uint32_t h = 0; h < 65536; ++h) value[h] = HalfToFloatBits(static_cast<uint16_t>(h));
+  }
+};
+
+UMVS_HD float HalfToFloat(uint16_t h) {
+#if defined(__CUDA_ARCH__)
+  return __half2float(__ushort_as_half(h));
+#else
+  static const HalfTable table;
+  return table.value[h];
 #endif
 }
 

@@ -69,6 +69,11 @@ UMVS_HD void DualUpdate(const LevelView& v, const IterationParams& it, int i) {
   // sigma_s))^2 = 1.
   float mu = 0.f;
   if (norm2 > 1.f) {
+    // Start left of the root: ||y(mu)|| >= ||v|| / (1 + mu max sigma), so mu_0 = (||v|| - 1) / max
+    // sigma.
+    float max_sigma = 0.f;
+    for (int s = 0; s < deg; ++s) max_sigma = fmaxf(max_sigma, sig[s]);
+    mu = (sqrtf(norm2) - 1.f) / max_sigma;
     for (int newton = 0; newton < 8; ++newton) {
       float n2 = 0.f, slope = 0.f;  // ||y(mu)||^2 and -d||y||^2/dmu / 2
       for (int s = 0; s < deg; ++s) {
