@@ -172,6 +172,8 @@ std::vector<SeedStudyRun> RunSeedStudy(const Sequence& sequence,
                                        options.unscored_edge_frames, " leaves none of the ",
                                        sequence.size(), " frames to score"));
   }
+  // Fail before the scan split if the backend cannot run here (a CUDA run without a GPU).
+  { mvs::PatchMatch probe(options.patch_match); }
   const StudyData data = SplitSequence(sequence, options);
   for (StudyProvider& p : providers) p.provider->Prepare(data.seed_sequence);
 

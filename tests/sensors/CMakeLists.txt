@@ -8,9 +8,9 @@ urbanmvs_add_test(sensors_test
   DEPS urbanmvs::sensors urbanmvs::sim urbanmvs::io urbanmvs_sensors_test_street
   TIMEOUT 600)
 
-# PatchMatch on the synthetic street with and without LiDAR seeds (CPU, reduced schedule).
+# PatchMatch on the synthetic street with and without LiDAR seeds (reduced schedule; CPU, and CUDA on a GPU).
 urbanmvs_add_test(sensors_patch_match_test SOURCES seeded_patch_match_test.cc
-  DEPS urbanmvs::sensors urbanmvs::mvs urbanmvs::sim urbanmvs_sensors_test_street
+  DEPS urbanmvs::sensors urbanmvs::mvs urbanmvs::gpu urbanmvs::sim urbanmvs_sensors_test_street
   TIMEOUT 900)
 
 
