@@ -116,7 +116,9 @@ struct PatchMatch::Impl {
     t.cost.num_view_samples = options.num_view_samples;
     const uint64_t seed = options.random_seed;
     t.key0 = static_cast<uint32_t>(seed) ^ (static_cast<uint32_t>(seed >> 32) * 0x9E3779B9u);
-    t.key1 = static_cast<uint32_t>(frame) * 8u + static_cast<uint32_t>(level);
+    // Keyed by the frame's own number, not its position in this run: a run over a sub-range (a resumed
+    // reconstruction) draws the same numbers for the same frame.
+    t.key1 = static_cast<uint32_t>(info[frame].index) * 8u + static_cast<uint32_t>(level);
     return t;
   }
 
