@@ -8,12 +8,15 @@ int RunSimulate(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunDepth(int argc, char** argv);
 int RunSeedStudy(int argc, char** argv);
+int RunReconstruct(int argc, char** argv);
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"info", "frames, intrinsics, baselines and LiDAR coverage of a dataset", RunInfo},
       {"simulate", "render the synthetic street with exact ground truth (KITTI layout)", RunSimulate},
       {"eval", "depth metrics of predicted depth maps against ground truth (BASELINES.md)", RunEval},
+      {"reconstruct", "dense 3D map: seeds, PatchMatch, refiner, fusion, tiles (default: synthetic street)",
+       RunReconstruct},
       {"depth", "PatchMatch depth and normal maps of a dataset's frames", RunDepth},
       {"seed-study", "RMSE vs number of seeds per provider, scored on held-out LiDAR (CSV + plot)", RunSeedStudy},
   };

@@ -1,0 +1,207 @@
+// urbanmvs reconstruct [DATASET] --out MAP_DIR: the whole pipeline, seeds -> PatchMatch (with the refiner at
+// every scale) -> multi-view fusion -> tile map -> exported tiles. Without DATASET it reconstructs the built-in
+// synthetic street.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "args.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/core/progress.h"
+#include "urbanmvs/core/timer.h"
+#include "urbanmvs/export/map_export.h"
+#include "urbanmvs/fusion/streaming_fusion.h"
+#include "urbanmvs/io/config.h"
+#include "urbanmvs/io/dataset.h"
+#include "urbanmvs/map/tile_map.h"
+#include "urbanmvs/mvs/patch_match.h"
+#include "urbanmvs/refine/graph_refiner.h"
+#include "urbanmvs/sensors/seed_provider.h"
+#include "urbanmvs/sim/synthetic_street.h"
+
+namespace fs = std::filesystem;
+
+namespace urbanmvs::cli {
+namespace {
+
+const char kUsage[] =
+    "usage: urbanmvs reconstruct [DATASET] --out MAP_DIR [--config FILE] [--frames A:B]\n"
+    "                            [--backend cpu|cuda] [--seeds PROVIDER] [--resume] [--quiet]\n"
+    "\n"
+    "Reconstructs a dense 3D map: seeds (config seeds.provider) -> PatchMatch MVS with the\n"
+    "refiner at every scale -> multi-view fusion -> a tile map in MAP_DIR, exported as one\n"
+    "binary PCD per tile (and PLY/LAS if the config's export: section asks) in MAP_DIR/export,\n"
+    "with Autoware's pointcloud_map_metadata.yaml and map_projector_info.yaml.\n"
+    "Without DATASET the built-in synthetic street is reconstructed (416x128, 8 frames).\n"
+    "\n"
+    "  --config FILE     YAML with dataset:, patch_match:, refine:, seeds:, fusion:, map:, export:\n"
+    "                    sections (configs/default.yaml documents every key)\n"
+    "  --frames A:B      frame numbers A to B inclusive\n"
+    "  --backend B       cpu or cuda, for PatchMatch and the refiner (overrides the config)\n"
+    "  --seeds P         seed provider (overrides seeds.provider): " ;
+
+struct Sections {
+  io::DatasetOptions dataset;
+  mvs::PatchMatchOptions patch_match;
+  refine::RefinerOptions refine;
+  fusion::FusionOptions fusion;
+  map::TileMapOptions map;
+  map_export::ExportOptions export_options;
+};
+
+void CheckOrThrow(bool ok, const std::string& section, const std::string& error) {
+  if (!ok) throw UsageError(section + "." + error);
+}
+
+}  // namespace
+
+int RunReconstruct(int argc, char** argv) {
+  const Args args(argc, argv, {"out", "config", "frames", "backend", "seeds"}, {"resume", "quiet"});
+  if (args.Help()) {
+    std::cout << kUsage << sensors::SeedProviderNames()
+              << "\n  --resume          continue an interrupted run in MAP_DIR (no point is added twice)\n"
+                 "  --quiet           warnings and errors only\n";
+    return 0;
+  }
+  if (args.Positional().size() > 1) throw UsageError("expected at most one DATASET (see --help)");
+  if (!args.Has("out")) throw UsageError("--out MAP_DIR is required");
+  if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
+
+  Sections s;
+  io::Config config;
+  if (args.Has("config")) config = io::Config::Load(args.Get("config"));
+  config.Read("dataset", &s.dataset);
+  config.Read("patch_match", &s.patch_match);
+  config.Read("refine", &s.refine);
+  config.Read("fusion", &s.fusion);
+  config.Read("map", &s.map);
+  config.Read("export", &s.export_options);
+  std::unique_ptr<sensors::SeedProvider> provider =
+      args.Has("seeds") ? sensors::CreateSeedProvider(args.Get("seeds"), config)
+                        : sensors::CreateSeedProvider(config);
+  config.CheckNoUnusedKeys();
+  if (args.Has("backend")) {
+    if (!mvs::FromString(args.Get("backend"), &s.patch_match.backend)) {
+      throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
+    }
+    s.refine.backend = s.patch_match.backend;
+  }
+  const auto range = args.GetRange("frames", {s.dataset.first_frame, s.dataset.last_frame});
+  s.dataset.first_frame = range.first;
+  s.dataset.last_frame = range.second;
+  std::string error;
+  CheckOrThrow(s.patch_match.Check(&error), "patch_match", error);
+  CheckOrThrow(s.refine.Check(&error), "refine", error);
+  CheckOrThrow(s.fusion.Check(&error), "fusion", error);
+  CheckOrThrow(s.map.Check(&error), "map", error);
+  CheckOrThrow(s.export_options.Check(&error), "export", error);
+
+  // --- Input ---------------------------------------------------------------------------------------
+  Timer total;
+  Sequence sequence;
+  std::string source;
+  if (args.Positional().empty()) {
+    sim::SyntheticStreetOptions street;
+    street.width = 416;
+    street.height = 128;
+    street.num_frames = 8;
+    LogInfo(StrCat("reconstruct: rendering the synthetic street (", street.width, "x", street.height, ", ",
+                   street.num_frames, " frames)"));
+    sequence = sim::GenerateStreet(street).sequence;
+    source = "synthetic street";
+  } else {
+    source = args.Positional()[0];
+    if (provider->name() == "lidar") s.dataset.load_scans = true;
+    if (provider->name() == "stereo") s.dataset.load_right = true;
+    sequence = io::ReadDataset(source, s.dataset);
+  }
+  if (sequence.frames.empty()) throw InputError(source, "no frames in the requested range");
+  const double input_seconds = total.Seconds();
+
+  // --- Map ---------------------------------------------------------------------------------------
+  const fs::path out = args.Get("out");
+  map::TileMap tile_map(out.string(), s.map, map::LocalMapFrame(map::WorldUp::kMinusY),
+                        args.Has("resume") ? map::OpenMode::kResume : map::OpenMode::kCreate);
+  const int n = sequence.size();
+  const int resume_from = std::min(n, tile_map.next_frame());
+  if (resume_from >= n && tile_map.resumed()) {
+    LogInfo(StrCat("reconstruct: ", out.string(), " already holds all ", n, " frames"));
+  }
+
+  // --- PatchMatch + refiner + fusion ----------------------------------------------------------------
+  mvs::PatchMatch patch_match(s.patch_match);
+  std::unique_ptr<refine::GraphRefiner> refiner;
+  if (s.patch_match.refine) {
+    refiner = std::make_unique<refine::GraphRefiner>(s.refine);
+    patch_match.SetRefiner(refiner.get());
+  }
+  fusion::StreamingFusion fusion(s.fusion);
+  if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());
+
+  // A resumed run re-estimates the frames whose maps the next ones depend on (each geometric pass reads
+  // the neighbours' maps, so frame k depends on frames up to 2 * scales * N_geom away) and fuses only the
+  // frames not yet in the map. Random numbers are keyed by frame number: the maps are the same as in an
+  // uninterrupted run.
+  const int history = 2 * s.patch_match.num_scales * (s.patch_match.num_geom_iterations + 1);
+  const int first = std::max(0, resume_from - history);
+  Sequence part;
+  part.source = sequence.source;
+  part.T_camera_lidar = sequence.T_camera_lidar;
+  part.has_lidar_extrinsic = sequence.has_lidar_extrinsic;
+  for (int i = first; i < n; ++i) {
+    part.frames.push_back(sequence.frames[i]);
+    if (sequence.HasRight()) part.right_frames.push_back(sequence.right_frames[i]);
+    if (sequence.HasScans()) part.scans.push_back(sequence.scans[i]);
+  }
+  SequenceFrameSource frames(part);
+  const auto seeds = sensors::MakeSeedFunction(*provider, part);
+  const int checkpoint_every = 10;
+  Progress progress("reconstruct", n - resume_from);
+  size_t points = 0;
+  if (first < n && resume_from < n) {
+    patch_match.Run(
+        frames,
+        [&](int i, DepthNormalMaps&& maps) {
+          const int frame = first + i;
+          if (frame < resume_from) return;
+          for (fusion::FusedBatch& b : fusion.Push(frame, part.frames[i], std::move(maps))) {
+            points += b.cloud.size();
+            tile_map.Insert(b.cloud);
+          }
+          if ((frame + 1) % checkpoint_every == 0) tile_map.Checkpoint(frame + 1, fusion.SaveState());
+          progress.Advance();
+        },
+        provider->name() == "none" ? nullptr : seeds);
+  }
+  for (fusion::FusedBatch& b : fusion.Finish()) {
+    points += b.cloud.size();
+    tile_map.Insert(b.cloud);
+  }
+  progress.Finish();
+  tile_map.Finalize(n);
+
+  // --- Export ------------------------------------------------------------------------------------
+  Timer export_timer;
+  const map_export::ExportSummary exported =
+      map_export::ExportMap(out.string(), (out / "export").string(), s.export_options);
+  const double export_seconds = export_timer.Seconds();
+
+  const mvs::PatchMatchStats& st = patch_match.stats();
+  const double frames_done = std::max(1, st.frames);
+  std::printf("reconstructed %s: %d frames (%d skipped), %zu fused points, %zu map voxels in %zu tiles\n",
+              source.c_str(), st.frames, st.skipped_frames, points,
+              static_cast<size_t>(tile_map.stats().voxels), tile_map.Tiles().size());
+  std::printf("time per frame: PatchMatch %.1f ms (refine %.1f ms), fusion %.1f ms; input %.1f s, "
+              "export %.1f s, total %.1f s\n",
+              1e3 * (st.total - st.refine) / frames_done, 1e3 * st.refine / frames_done,
+              1e3 * fusion.stats().seconds / frames_done, input_seconds, export_seconds,
+              total.Seconds());
+  std::printf("map: %s (export: %s, %zu files)\n", out.string().c_str(), (out / "export").string().c_str(),
+              exported.files.size());
+  return 0;
+}
+
+}  // namespace urbanmvs::cli
