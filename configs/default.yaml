@@ -63,3 +63,57 @@ patch_match:
   num_threads: 0                # CPU threads; 0 = all cores
   gpu_streams: 4                # CUDA: frames processed concurrently
   cuda_exact_arithmetic: false  # CUDA: bit-identical to the CPU reference (3x slower; tests, debugging)
+
+# refine::RefinerOptions (sdk/refine/include/urbanmvs/refine/refiner_options.h): the global refiner run after
+# every pyramid level when patch_match.refine is on. Inside PatchMatch it runs where PatchMatch runs (the
+# commands set its backend to patch_match.backend); the key matters for the refiner used on its own.
+refine:
+  backend: cpu
+  # E = (1/N) sum c_i |rho_i - rho_hat_i| + (lambda/N) [sum_i ||(w_ij r_ij)_j|| + gamma sum_ij w_ij ||g_i - g_j||]
+  lambda: 7.5                # weight of the graph regulariser
+  gamma: 5.5                 # weight of the plane-gradient differences
+  window_size: 9             # pixels, neighbour search window
+  patch_size: 3              # pixels, patch compared between two pixels
+  max_neighbors: 20          # strongest edges kept per pixel
+  sigma_intensity: 0.07      # patch similarity, intensities in [0, 1]
+  sigma_spatial: 3.0         # pixels
+  min_relative_weight: 0.0001  # edges weaker than this fraction of the pixel's strongest are dropped
+  num_iterations: 60         # primal-dual iterations per level
+  step_first: 1.0            # primal step multiplier at the first iteration (geometric decay) ...
+  step_last: 0.002           # ... and at the last
+  gradient_step_scale: 0.01  # step scale of the plane gradient relative to the inverse depth
+  num_threads: 0             # CPU threads; 0 = all cores
+  report_energy: false       # evaluate the energy before and after (costs a pass)
+
+# Seed providers (sensors/README.md documents every provider's section, seeds.<name>:).
+seeds:
+  provider: none             # none | keypoints | tracked_keypoints | lidar | stereo
+
+# fusion::FusionOptions (sdk/fusion/include/urbanmvs/fusion/fusion_options.h).
+fusion:
+  max_reprojection: 2.0      # gamma, pixels
+  max_relative_depth: 0.01   # epsilon
+  max_normal_angle_deg: 10.0 # theta, degrees
+  min_views: 2               # N_min
+  window_radius: 3           # sources i-3 .. i+3; 2 * radius + 1 frames in memory
+  min_depth: 0.0             # metres; depths outside [min_depth, max_depth] are ignored
+  max_depth: 0.0             # 0 = no upper limit
+  max_cost: 2.0              # pixels with a larger matching cost are ignored (2 keeps all)
+  skip_corrupt_frames: false # true: warn and skip a corrupt frame; false: stop with an error naming it
+  num_threads: 0
+
+# map::TileMapOptions (sdk/map/include/urbanmvs/map/tile_map_options.h).
+map:
+  tile_size: 20.0            # metres (Autoware's map loader wants ~20 m)
+  voxel_size: 0.1            # metres; tile_size must be a whole multiple
+  memory_budget_mb: 512.0    # tiles beyond it are flushed to disk and merged back when revisited
+  world_up: "-y"             # up axis of the world frame when not georeferenced: "-y" (camera convention) or z
+
+# map_export::ExportOptions (sdk/export/include/urbanmvs/export/map_export.h).
+export:
+  pcd: true                  # binary PCD per tile (through PCL)
+  ply: false                 # binary PLY per tile
+  las: false                 # LAS 1.4, point format 7, per tile
+  normals: true
+  colors: true
+  prefix: ""                 # prepended to the tile file names

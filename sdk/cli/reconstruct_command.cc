@@ -83,12 +83,10 @@ int RunReconstruct(int argc, char** argv) {
       args.Has("seeds") ? sensors::CreateSeedProvider(args.Get("seeds"), config)
                         : sensors::CreateSeedProvider(config);
   config.CheckNoUnusedKeys();
-  if (args.Has("backend")) {
-    if (!mvs::FromString(args.Get("backend"), &s.patch_match.backend)) {
-      throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
-    }
-    s.refine.backend = s.patch_match.backend;
+  if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &s.patch_match.backend)) {
+    throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
   }
+  s.refine.backend = s.patch_match.backend;  // the refiner runs where PatchMatch keeps the maps
   const auto range = args.GetRange("frames", {s.dataset.first_frame, s.dataset.last_frame});
   s.dataset.first_frame = range.first;
   s.dataset.last_frame = range.second;
@@ -123,7 +121,7 @@ int RunReconstruct(int argc, char** argv) {
 
   // --- Map ---------------------------------------------------------------------------------------
   const fs::path out = args.Get("out");
-  map::TileMap tile_map(out.string(), s.map, map::LocalMapFrame(map::WorldUp::kMinusY),
+  map::TileMap tile_map(out.string(), s.map, map::LocalMapFrame(s.map.world_up),
                         args.Has("resume") ? map::OpenMode::kResume : map::OpenMode::kCreate);
   const int n = sequence.size();
   const int resume_from = std::min(n, tile_map.next_frame());
