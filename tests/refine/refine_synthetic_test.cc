@@ -304,6 +304,43 @@ TEST(RefineSynthetic, DeterministicAndThreadSafe) {
   for (const Scene& s : scenes) EXPECT_EQ(s.depth.vector(), a.depth.vector());
 }
 
+// Degenerate sizes and inputs: a single pixel, a strip narrower than the window, no estimate at
+// all.
+TEST(RefineSynthetic, TinyAndEmptyInputs) {
+  GraphRefiner refiner(Defaults());
+  for (const auto& size : {std::pair<int, int>{1, 1}, {3, 2}, {2, 40}}) {
+    Scene s;
+    const int w = size.first, h = size.second;
+    s.camera.width = w;
+    s.camera.height = h;
+    s.camera.fx = s.camera.fy = 100.0;
+    s.camera.cx = 0.5 * (w - 1);
+    s.camera.cy = 0.5 * (h - 1);
+    s.image = ImageU8(w, h, 1, 128);
+    s.depth = ImageF(w, h);
+    for (int i = 0; i < w * h; ++i) s.depth.data()[i] = 10.f + 0.1f * static_cast<float>(i % 3);
+    s.normal = ImageF(w, h, 3);
+    for (int i = 0; i < w * h; ++i) s.normal.data()[3 * i + 2] = -1.f;
+    s.cost = ImageF(w, h, 1, 0.3f);
+    mvs::LevelMaps maps = LevelMapsOf(s);
+    const RefineReport r = refiner.RefineWithReport(maps);
+    EXPECT_EQ(r.nodes, w * h);
+    for (size_t i = 0; i < s.depth.num_pixels(); ++i) {
+      EXPECT_TRUE(s.depth.data()[i] >= 10.f && s.depth.data()[i] <= 10.2f) << s.depth.data()[i];
+    }
+  }
+  Scene s = MakeScene(SceneOptions());
+  s.depth.Fill(0.f);
+  const ImageF normal_in = s.normal;
+  mvs::LevelMaps maps = LevelMapsOf(s);
+  const RefineReport r = refiner.RefineWithReport(maps);
+  EXPECT_EQ(r.nodes, 0);
+  EXPECT_EQ(r.edges, 0);
+  EXPECT_EQ(r.final_energy, 0.0);
+  for (size_t i = 0; i < s.depth.num_pixels(); ++i) ASSERT_EQ(s.depth.data()[i], 0.f);
+  EXPECT_EQ(s.normal.vector(), normal_in.vector());
+}
+
 TEST(RefineSynthetic, BadInputNamesTheProblem) {
   Scene scene = MakeScene(SceneOptions());
   GraphRefiner refiner(Defaults());

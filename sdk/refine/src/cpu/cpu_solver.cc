@@ -105,8 +105,13 @@ class CpuSolver final : public Solver {
       stats.edges = total;
       for (int i = 0; i < v.n; ++i) stats.nodes += impl::IsNode(v, i) ? 1 : 0;
     }
+    const bool default_slots = impl::UseDefaultSlots(v.p);
     for (const impl::IterationParams& it : input.schedule) {
-      rows([&](int i) { impl::DualUpdate(v, it, i); });
+      if (default_slots) {
+        rows([&](int i) { impl::DualUpdate<impl::kDefaultSlots>(v, it, i); });
+      } else {
+        rows([&](int i) { impl::DualUpdate<impl::kMaxDegree>(v, it, i); });
+      }
       rows([&](int i) { impl::PrimalUpdate(v, it, i); });
     }
     if (report) stats.final_energy = Energy(v);
@@ -152,8 +157,7 @@ class CpuSolver final : public Solver {
   void Release(std::unique_ptr<CpuWorkspace> ws) {
     std::lock_guard<std::mutex> lock(mutex_);
     free_.push_back(std::move(ws));
-    // Keep a few recent workspaces (the pyramid's levels, a few concurrent callers), drop the
-    // oldest.
+    // Keep a few recent ones (the pyramid's levels, a few concurrent callers); drop the oldest.
     constexpr size_t kMaxKept = 8;
     if (free_.size() > kMaxKept) free_.erase(free_.begin());
   }

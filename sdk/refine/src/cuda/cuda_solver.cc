@@ -1,11 +1,12 @@
 // The CUDA backend: the same passes as the CPU backend (cpu_solver.cc), each a kernel of
 // refine_kernels.cu, all queued on the caller's stream with no host synchronization unless a report
-// is asked for. Device memory per level (n pixels, D = max_neighbors edge slots per pixel, layout
-// in impl/level_view_impl.h): about 16 D + 80 bytes per pixel, cached in workspaces matched by
-// size, so that a call allocates nothing once the pyramid's sizes have been seen. Workspace memory
-// is allocated and freed on the solver's own stream (callers' streams may be destroyed before the
-// solver), and a workspace may be used from different streams in turn (one per PatchMatch worker):
-// the event recorded after each allocation and each use orders the next user after it.
+// is asked for. Device memory per level (D = max_neighbors edge slots per pixel, layout in
+// impl/level_view_impl.h): 13 D + 97 bytes per pixel (163 MB at 1226x370, D = 20), cached in
+// workspaces matched by size, so that a call allocates nothing once the pyramid's sizes were seen.
+// Workspace memory is allocated and freed on the solver's own stream (callers' streams may be
+// destroyed before the solver), and a workspace may be used from different streams in turn (one per
+// PatchMatch worker): the event recorded after each allocation and each use orders the next user
+// after it.
 #include <cuda_runtime.h>
 
 #include <algorithm>
@@ -175,8 +176,7 @@ class CudaSolver final : public Solver {
     kernels::Output(v, stream);
     if (!input.device_memory) ws->planes.Download(input.planes, n, stream);
     UMVS_CUDA_CHECK(cudaEventRecord(ws->done, stream));
-    // Host results (downloads, report) must be complete before returning; device calls stay
-    // asynchronous.
+    // Host results (downloads, report) must be complete before returning; device calls stay async.
     if (report || !input.device_memory) UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
     if (report) {
       stats.valid = true;
@@ -206,8 +206,7 @@ class CudaSolver final : public Solver {
       ws = std::make_unique<CudaWorkspace>(n, degree, own_stream_);
       UMVS_CUDA_CHECK(cudaEventRecord(ws->done, own_stream_));
     }
-    // The allocation, or the previous user's work on this workspace (maybe on another stream),
-    // first.
+    // First the allocation, or the previous user's work on it (maybe on another stream).
     UMVS_CUDA_CHECK(cudaStreamWaitEvent(stream, ws->done, 0));
     return ws;
   }

@@ -52,9 +52,10 @@ __global__ void ComputeStepsKernel(const impl::LevelView v) {
   if (i >= 0) impl::ComputeSteps(v, i);
 }
 
+template <int kSlots>
 __global__ void DualKernel(const impl::LevelView v, const impl::IterationParams it) {
   const int i = PixelIndex(v);
-  if (i >= 0) impl::DualUpdate(v, it, i);
+  if (i >= 0) impl::DualUpdate<kSlots>(v, it, i);
 }
 
 __global__ void PrimalKernel(const impl::LevelView v, const impl::IterationParams it) {
@@ -138,8 +139,13 @@ void ComputeSteps(const impl::LevelView& v, cudaStream_t stream) {
 
 void Iterate(const impl::LevelView& v, const impl::IterationParams* schedule, int iterations,
              cudaStream_t stream) {
+  const bool default_slots = impl::UseDefaultSlots(v.p);
   for (int k = 0; k < iterations; ++k) {
-    DualKernel<<<Grid(v), kBlock, 0, stream>>>(v, schedule[k]);
+    if (default_slots) {
+      DualKernel<impl::kDefaultSlots><<<Grid(v), kBlock, 0, stream>>>(v, schedule[k]);
+    } else {
+      DualKernel<impl::kMaxDegree><<<Grid(v), kBlock, 0, stream>>>(v, schedule[k]);
+    }
     PrimalKernel<<<Grid(v), kBlock, 0, stream>>>(v, schedule[k]);
   }
   UMVS_CUDA_CHECK_LAUNCH();

@@ -144,8 +144,8 @@ UMVS_HD int EdgeSlot(const LevelView& v, int k, int bit) {
   return slot;
 }
 
-// Visits the edges k -> i pointing at pixel i, in window-offset order: fn(edge slot index e = s * N
-// + k).
+// Visits the edges k -> i pointing at pixel i, in window-offset order: fn(e), e = s * N + k the
+// edge's slot index.
 template <class Fn>
 UMVS_HD void ForEachInEdge(const LevelView& v, int i, Fn&& fn) {
   const int w = v.p.width, h = v.p.height, R = v.p.window_radius;
@@ -176,9 +176,7 @@ UMVS_HD void FillInEdges(const LevelView& v, int i) {
   ForEachInEdge(v, i, [&](uint32_t e) { v.in_edge[pos++] = e; });
 }
 
-// Robust start: weighted median of the clipped input inverse depth over the pixel and its
-// neighbours, weights confidence * edge weight (the pixel itself with the weight of its strongest
-// edge). Weighted median of m <= kMaxDegree + 1 values (sorts them in place with their weights).
+// Weighted median of m <= kMaxDegree + 1 values (sorts them in place with their weights).
 UMVS_HD float WeightedMedian(float* value, float* weight, int m) {
   for (int a = 1; a < m; ++a) {
     const float x = value[a], y = weight[a];

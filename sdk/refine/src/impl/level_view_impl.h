@@ -3,20 +3,21 @@
 // compiled by g++ and nvcc alike; no Eigen, no allocation).
 //
 // Memory layout (all row-major over the N = width * height pixels, pixel i = y * width + x):
-//   planes    float4 {nx, ny, nz, depth} per pixel: the input and, for graph nodes, the output
+//   planes    float4 {nx, ny, nz, depth} per pixel: the input and, for nodes, the output
 //   costs     float per pixel: the PatchMatch cost (1 - NCC) of the pixel's hypothesis
 //   image     uint8 grey guide image, image_pitch bytes per row
-//   rho_hat   inverse depth of the input; 0 marks a pixel that is not a node (no estimate: depth
-//   0/NaN) conf      data-term confidence c_i in [0, 1] x, xbar   Node {rho, gx, gy, scale}: the
-//   primal variables and the over-relaxed copy read by the duals steps     Steps {rho, gx, gy,
-//   unused}: the pixel's primal step sizes (before the iteration's multiplier) acc       the
-//   pixel's own edges' part of K^T y, written by the dual pass, read by the primal pass degree
-//   uint8 number of out-edges of the pixel code      uint8 per edge slot: neighbour offset (dx + 8)
-//   | (dy + 8) << 4 edges     EdgeState per edge slot: weight and dual variables, binary16
-//   (half_impl.h) mask      kMaskWords uint32 per pixel: bit b set if the pixel has an edge with
-//   window offset b in_count  uint32 per pixel (+1): number of edges pointing at the pixel;
-//   in_start its exclusive scan in_edge   uint32 per incoming edge: the edge's slot index e = s * N
-//   + k (k the pixel it starts from)
+//   rho_hat   input inverse depth; 0 marks a pixel that is not a node (depth 0 or NaN)
+//   conf      data-term confidence c_i in [0, 1]
+//   x, xbar   Node {rho, gx, gy, scale}: the variables, and the extrapolated copy the duals read
+//   steps     Steps {rho, gx, gy, pad}: primal step sizes (before the iteration's multiplier)
+//   acc       the pixel's own edges' part of K^T y (dual pass writes, primal pass reads)
+//   degree    uint8 number of out-edges of the pixel
+//   code      uint8 per edge slot: neighbour offset (dx + 8) | (dy + 8) << 4
+//   edges     EdgeState per edge slot: weight and duals, binary16 (half_impl.h)
+//   mask      kMaskWords uint32 per pixel: bit b set if the pixel has an edge with offset b
+//   in_count  uint32 per pixel (+1): number of edges pointing at the pixel
+//   in_start  its exclusive scan (n + 1 entries)
+//   in_edge   uint32 per incoming edge: the edge's slot index e = s * N + k (k its source)
 // Edge slots are slot-major: edge s of pixel i lives at s * N + i, so that the threads of
 // consecutive pixels read consecutive memory. A pixel's edges are stored in increasing
 // window-offset order, which is what lets the incoming-edge lists find an edge's slot by counting
@@ -38,9 +39,9 @@ struct Plane {
   float nx, ny, nz, depth;
 };
 
+// Inverse depth (1/m), plane gradient (1/m per pixel), step scale (1/m).
 struct alignas(16) Node {
-  float rho, gx, gy,
-      scale;  // inverse depth (1/m), plane gradient (1/m per pixel), step scale (1/m)
+  float rho, gx, gy, scale;
 };
 
 struct alignas(16) Steps {
@@ -60,8 +61,7 @@ struct LevelParams {
   int width = 0, height = 0;
   float fx = 0, fy = 0, cx = 0, cy = 0;
   float min_depth = 0, max_depth = 0;  // metres; confidence is 0 outside
-  float rho_min = 0,
-        rho_max = 0;  // inverse-depth box of the solution: [1 / max_depth, 1 / min_depth]
+  float rho_min = 0, rho_max = 0;      // the solution's box: [1 / max_depth, 1 / min_depth]
   int window_radius = 4;
   int patch_radius = 1;
   int max_degree = 20;
@@ -99,8 +99,7 @@ struct LevelView {
   uint8_t* code = nullptr;
   EdgeState* edges = nullptr;
   uint32_t* mask = nullptr;
-  uint32_t* in_count =
-      nullptr;  // n + 1 entries (the last one 0), so that its exclusive scan ends in the total
+  uint32_t* in_count = nullptr;  // n + 1 entries, the last 0 (the scan then ends in the total)
   uint32_t* in_start = nullptr;  // n + 1 entries
   uint32_t* in_edge = nullptr;   // max_degree * n entries (capacity)
 };

@@ -5,17 +5,17 @@
 // (lambda w_ij (rho_i - rho_j + <g_i, d_ij>))_j (d_ij = x_j - x_i, the edge's offset) whose F is
 // the Euclidean norm, and, for each edge, lambda gamma w_ij (g_i - g_j), whose F is the Euclidean
 // norm too. Chambolle-Pock with the diagonal preconditioner of ComputeSteps (T primal, Sigma dual)
-// and a step multiplier t_k that decreases geometrically over the iterations (t T, Sigma / t: the
-// product, and with it the convergence condition, is unchanged):
-//   y <- argmin_{||y_group|| <= 1} ||y - (y + Sigma/t K xbar)||_{(Sigma/t)^-1}   DualUpdate: own
-//   edges x' <- prox_{t T G}(x - t T K^T y)                     PrimalUpdate: own edges (acc) +
-//   incoming edges xbar <- x' + theta (x' - x),  theta = t_{k+1} / t_k
+// and a step multiplier t_k that decreases geometrically over the iterations (t T and Sigma / t:
+// their product, and with it the convergence condition, is unchanged):
+//  DualUpdate (own edges):    y <- argmin_{||y_group|| <= 1} ||y - (y + Sigma/t K xbar)||_{t/Sigma}
+//  PrimalUpdate (own edges via acc, and incoming edges):  x' <- prox_{t T G}(x - t T K^T y)
+//                             xbar <- x' + theta (x' - x),  theta = t_{k+1} / t_k
 // The dual step of every residual row is its own 1 / (row sum), which makes the dual prox a
 // projection onto the unit ball in the Sigma^-1 metric: y_j = v_j / (1 + mu sigma_j) with mu >= 0
 // the root of the secular equation ||y(mu)|| = 1, found by Newton's method on 1 - 1 / ||y(mu)||
-// (monotone, a few steps). A uniform dual step per group (the Euclidean projection) needs about
-// three times more iterations for the same energy. Duals are stored unweighted (|p|, |q| <= 1) in
-// binary16 together with the edge weight.
+// (convex and decreasing: monotone from the left, a few steps). A uniform dual step per group (the
+// Euclidean projection) needs about three times more iterations for the same energy. Duals are
+// stored unweighted (|p|, |q| <= 1) in binary16 together with the edge weight.
 #pragma once
 
 #include "impl/level_view_impl.h"
@@ -45,7 +45,10 @@ UMVS_HD float AdvancedResidualDual(const LevelView& v, int i, const Node& xi, fl
 }
 
 // Dual ascent on the edges of node i (reads xbar of i and its neighbours, writes the edges' duals
-// and acc[i] = the contribution of these duals to (K^T y)_i).
+// and acc[i] = the contribution of these duals to (K^T y)_i). kSlots >= max_degree bounds the
+// loops, which are unrolled so that the per-edge values of the projection stay in registers on the
+// GPU (unused slots hold 0 and contribute nothing).
+template <int kSlots>
 UMVS_HD void DualUpdate(const LevelView& v, const IterationParams& it, int i) {
   const int deg = v.degree[i];
   if (deg == 0) {
@@ -57,49 +60,67 @@ UMVS_HD void DualUpdate(const LevelView& v, const IterationParams& it, int i) {
   EdgeState st;
   Node xj;
   int dx, dy;
-  float sigma;
-  float adv[kMaxDegree], sig[kMaxDegree];
-  float norm2 = 0.f;
-  for (int s = 0; s < deg; ++s) {
-    adv[s] = AdvancedResidualDual(v, i, xi, inv_t, s, &st, &dx, &dy, &xj, &sigma);
-    sig[s] = sigma;
-    norm2 += adv[s] * adv[s];
+  float adv[kSlots], sig[kSlots];
+  float norm2 = 0.f, max_sigma = 0.f;
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+  for (int s = 0; s < kSlots; ++s) {
+    adv[s] = 0.f;
+    sig[s] = 0.f;
+    if (s < deg) {
+      float sigma;
+      adv[s] = AdvancedResidualDual(v, i, xi, inv_t, s, &st, &dx, &dy, &xj, &sigma);
+      sig[s] = sigma;
+      norm2 += adv[s] * adv[s];
+      max_sigma = fmaxf(max_sigma, sigma);
+    }
   }
-  // Projection onto the unit ball in the metric of the dual steps: mu with sum (v_s / (1 + mu
-  // sigma_s))^2 = 1.
+  // Projection onto the unit ball in the metric of the dual steps: mu >= 0 with
+  // sum_s (v_s / (1 + mu sigma_s))^2 = 1.
   float mu = 0.f;
   if (norm2 > 1.f) {
-    // Start left of the root: ||y(mu)|| >= ||v|| / (1 + mu max sigma), so mu_0 = (||v|| - 1) / max
-    // sigma.
-    float max_sigma = 0.f;
-    for (int s = 0; s < deg; ++s) max_sigma = fmaxf(max_sigma, sig[s]);
+    // Start left of the root: ||y(mu)|| >= ||v|| / (1 + mu max sigma) gives mu_0 = (||v|| - 1) /
+    // max sigma.
     mu = (sqrtf(norm2) - 1.f) / max_sigma;
     for (int newton = 0; newton < 8; ++newton) {
       float n2 = 0.f, slope = 0.f;  // ||y(mu)||^2 and -d||y||^2/dmu / 2
-      for (int s = 0; s < deg; ++s) {
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+      for (int s = 0; s < kSlots; ++s) {
         const float f = 1.f / (1.f + mu * sig[s]);
         const float y = adv[s] * f;
         n2 += y * y;
         slope += y * y * sig[s] * f;
       }
       const float inv_norm = 1.f / sqrtf(n2);
-      const float phi = 1.f - inv_norm;  // increasing towards 0 from above as mu grows
+      const float phi =
+          1.f - inv_norm;  // decreasing, convex: Newton from the left never overshoots
       if (phi < 1e-5f) break;
       // d phi / d mu = -||y||^-3 * slope; Newton: mu -= phi / phi'.
       mu += phi / (slope * inv_norm * inv_norm * inv_norm);
     }
   }
-  const float kappa = v.p.gradient_step_scale;
-  const float lambda = v.p.lambda, lambda_gamma = v.p.lambda * v.p.gamma;
-  float a_rho = 0.f, a_gx = 0.f, a_gy = 0.f, check2 = 0.f;
-  for (int s = 0; s < deg; ++s) {
+  float check2 = 0.f;
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+  for (int s = 0; s < kSlots; ++s) {
     adv[s] /= 1.f + mu * sig[s];
     check2 += adv[s] * adv[s];
   }
   // Newton approaches the root from below (||y|| >= 1) to 1e-5: put the group exactly into the
   // ball.
   const float shrink = check2 > 1.f ? 1.f / sqrtf(check2) : 1.f;
-  for (int s = 0; s < deg; ++s) {
+  const float kappa = v.p.gradient_step_scale;
+  const float lambda = v.p.lambda, lambda_gamma = v.p.lambda * v.p.gamma;
+  float a_rho = 0.f, a_gx = 0.f, a_gy = 0.f;
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+  for (int s = 0; s < kSlots; ++s) {
+    if (s >= deg) continue;
     const int e = s * v.n + i;
     st = v.edges[e];
     const uint8_t code = v.code[e];
@@ -130,6 +151,10 @@ UMVS_HD void DualUpdate(const LevelView& v, const IterationParams& it, int i) {
   }
   v.acc[i] = {a_rho, a_gx, a_gy, 0.f};
 }
+
+// The unrolled variants: the default graph (20 neighbours) and the largest.
+constexpr int kDefaultSlots = 20;
+inline bool UseDefaultSlots(const LevelParams& p) { return p.max_degree <= kDefaultSlots; }
 
 // Primal descent of node i with the prox of the data term (soft threshold towards rho_hat with
 // threshold t T_rho c_i) and of the box, then the extrapolation.

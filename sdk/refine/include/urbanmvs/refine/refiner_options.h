@@ -31,13 +31,12 @@ struct RefinerOptions {
   // are normalized to sum 1 (they change the energy by less than this fraction), in [0, 1).
   float min_relative_weight = 1e-4f;
 
-  // --- Solver (diagonally preconditioned primal-dual; see graph_refiner.h)
-  // -------------------------
+  // --- Solver (diagonally preconditioned primal-dual; see graph_refiner.h) -----------------------
   int num_iterations = 60;  // primal-dual iterations per call, >= 1
   // Primal step multiplier at the first and at the last iteration (geometric in between; the dual
   // steps are divided by it), in units of the pixel's inverse depth: large steps first remove the
-  // outliers, small steps last settle the oscillation around the non-smooth optimum. > 0, step_last
-  // <= step_first.
+  // outliers, small steps last settle the oscillation around the non-smooth optimum.
+  // step_first > 0, step_last in (0, step_first].
   float step_first = 1.f;
   float step_last = 0.002f;
   // Step scale of the plane gradient relative to the inverse depth, > 0.
@@ -45,8 +44,8 @@ struct RefinerOptions {
 
   // --- Execution -------------------------------------------------------------------------------
   int num_threads = 0;  // CPU backend threads; 0 = all cores
-  bool report_energy =
-      false;  // evaluate the energy before and after the solve (RefineReport), costs a pass
+  // Evaluate the energy before and after the solve (RefineReport); costs two passes.
+  bool report_energy = false;
 
   bool Check(std::string* error) const;
 };
