@@ -3,6 +3,7 @@
 urbanmvs_add_library(eval
   SOURCES
     src/atomic_write.cc
+    src/consistency_filter.cc
     src/depth_colormap.cc
     src/depth_metrics.cc
     src/depth_preview.cc
@@ -12,5 +13,6 @@ urbanmvs_add_library(eval
     src/metrics_accumulator.cc
     src/metrics_report.cc
     src/scan_split.cc
+    src/sequence_evaluation.cc
   PUBLIC_DEPS urbanmvs::core
-  PRIVATE_DEPS urbanmvs::io)
+  PRIVATE_DEPS urbanmvs::io urbanmvs::gpu)

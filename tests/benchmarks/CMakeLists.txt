@@ -8,7 +8,7 @@ function(urbanmvs_add_benchmark name)
 endfunction()
 
 urbanmvs_add_benchmark(patch_match_benchmark SOURCES patch_match_benchmark.cc
-  DEPS urbanmvs::mvs urbanmvs::io urbanmvs::eval urbanmvs::gpu urbanmvs_cli_args)
+  DEPS urbanmvs::mvs urbanmvs::refine urbanmvs::io urbanmvs::eval urbanmvs::gpu urbanmvs_cli_args)
 if(TARGET urbanmvs_export)
   urbanmvs_add_benchmark(fusion_map_benchmark SOURCES fusion_map_benchmark.cc
     DEPS urbanmvs::fusion urbanmvs::map urbanmvs::export urbanmvs::sim urbanmvs_cli_args)

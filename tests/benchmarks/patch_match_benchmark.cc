@@ -11,22 +11,21 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "args.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
-#include "urbanmvs/eval/depth_metrics.h"
 #include "urbanmvs/eval/depth_preview.h"
-#include "urbanmvs/eval/lidar_ground_truth.h"
-#include "urbanmvs/eval/metrics_accumulator.h"
+#include "urbanmvs/eval/sequence_evaluation.h"
 #include "urbanmvs/eval/metrics_report.h"
 #include "urbanmvs/gpu/device.h"
 #include "urbanmvs/io/config.h"
 #include "urbanmvs/io/kitti_odometry.h"
-#include "urbanmvs/mvs/consistency_filter.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/mvs/source_views.h"
+#include "urbanmvs/refine/graph_refiner.h"
 
 namespace fs = std::filesystem;
 using namespace urbanmvs;
@@ -63,11 +62,12 @@ int Run(int argc, char** argv) {
   cli::Args args(argc, argv,
                  {"data", "frames", "backend", "downscale", "config", "scales", "planar", "geom", "json",
                   "streams", "sequence", "preview", "set"},
-                 {"no-gc", "quiet"});
+                 {"no-gc", "quiet", "refine"});
   if (args.Help()) {
     std::cout << "usage: patch_match_benchmark [--data DIR] [--sequence kitti_odometry_04] [--frames A:B]\n"
                  "  [--backend cpu|cuda] [--downscale 0|1|2] [--config FILE] [--scales N] [--planar N]\n"
-                 "  [--geom N] [--no-gc] [--streams N] [--set key=value,...] [--preview DIR] [--json OUT]\n";
+                 "  [--geom N] [--no-gc] [--refine] [--streams N] [--set key=value,...] [--preview DIR]\n"
+                 "  [--json OUT]\n";
     return 0;
   }
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
@@ -114,41 +114,43 @@ int Run(int argc, char** argv) {
   std::printf("PatchMatch benchmark: %s, %d frames of %dx%d, backend %s (%s)\n", dir.c_str(), seq.size(),
               seq.frames[0].camera.width, seq.frames[0].camera.height, mvs::ToString(options.backend),
               device.c_str());
-  std::printf("schedule: %d scales, N_photo %d, N_planar %d, N_geom %d, GC %s, K %d, depth %.2f-%.1f m\n",
+  std::printf("schedule: %d scales, N_photo %d, N_planar %d, N_geom %d, GC %s, Ref %s, K %d, depth %.2f-%.1f m\n",
               options.num_scales, options.num_photo_iterations, options.num_planar_iterations,
               options.num_geom_iterations, options.depth_normal_consistency ? "on" : "off",
-              options.num_sources, options.min_depth, options.max_depth);
+              args.Has("refine") ? "on" : "off", options.num_sources, options.min_depth, options.max_depth);
 
+  // --refine: the global refiner after every level (the paper's Ref), with the config's refine: section.
+  refine::RefinerOptions refiner_options;
+  if (args.Has("config")) io::Config::Load(args.Get("config")).Read("refine", &refiner_options);
+  refiner_options.backend = options.backend;
+  std::unique_ptr<refine::GraphRefiner> refiner;
+  options.refine = args.Has("refine");
   mvs::PatchMatch pm(options);
+  if (options.refine) {
+    refiner = std::make_unique<refine::GraphRefiner>(refiner_options);
+    pm.SetRefiner(refiner.get());
+  }
   std::vector<DepthNormalMaps> maps = pm.Run(seq);
   const mvs::PatchMatchStats& st = pm.stats();
 
-  // Quality: BASELINES.md protocol.
-  eval::MetricsAccumulator dense, filtered;
+  // Quality: BASELINES.md protocol (sources: the 4 temporal neighbours).
   std::vector<Pose> poses;
   for (const Frame& f : seq.frames) poses.push_back(f.T_world_camera);
-  mvs::PatchMatchOptions baseline_sources = options;
-  baseline_sources.num_sources = 4;
-  const auto sources = mvs::SelectSourceViews(poses, baseline_sources);
-  for (int i = 0; i < seq.size(); ++i) {
-    const Frame& f = seq.frames[i];
-    const ImageF gt = eval::GroundTruthFromLidar(seq.scans[i], seq.T_camera_lidar, f.camera);
-    const ImageF pred = maps[i].empty() ? ImageF(f.camera.width, f.camera.height, 1, 0.f) : maps[i].depth;
-    dense.Add(f.name, eval::ComputeDepthMetrics(pred, gt));
-    std::vector<mvs::DepthView> views;
-    for (int s : sources[i].sources) {
-      if (!maps[s].empty()) views.push_back({&maps[s].depth, seq.frames[s].camera, seq.frames[s].T_world_camera});
-    }
-    const ImageF kept =
-        mvs::FilterConsistentDepth({&pred, f.camera, f.T_world_camera}, views, mvs::ConsistencyOptions());
-    filtered.Add(f.name, eval::ComputeDepthMetrics(kept, gt));
-    if (args.Has("preview")) {
-      const fs::path p = args.Get("preview");
-      fs::create_directories(p);
-      const std::string stem = fs::path(f.name).stem().string();
-      eval::WriteDepthPreview((p / (stem + "_depth.png")).string(), pred, 1.0, 60.0);
-      eval::WriteDepthPreview((p / (stem + "_filtered.png")).string(), kept, 1.0, 60.0);
-      eval::WriteErrorPreview((p / (stem + "_error.png")).string(), pred, gt);
+  mvs::PatchMatchOptions protocol = options;
+  protocol.num_sources = 4;
+  std::vector<std::vector<int>> sources;
+  for (const auto& s : mvs::SelectSourceViews(poses, protocol)) sources.push_back(s.sources);
+  std::vector<ImageF> depth;
+  for (DepthNormalMaps& m : maps) depth.push_back(std::move(m.depth));
+  const eval::SequenceEvaluation quality = eval::EvaluateSequence(seq, depth, sources);
+  const eval::MetricsAccumulator& dense = quality.dense;
+  const eval::MetricsAccumulator& filtered = quality.filtered;
+  if (args.Has("preview")) {
+    const fs::path p = args.Get("preview");
+    fs::create_directories(p);
+    for (int i = 0; i < seq.size(); ++i) {
+      const std::string stem = fs::path(seq.frames[i].name).stem().string();
+      eval::WriteDepthPreview((p / (stem + "_depth.png")).string(), depth[i], 1.0, 60.0);
     }
   }
 
@@ -177,6 +179,7 @@ int Run(int argc, char** argv) {
         << ",\n  \"num_scales\": " << options.num_scales << ",\n  \"num_planar_iterations\": "
         << options.num_planar_iterations << ",\n  \"num_geom_iterations\": " << options.num_geom_iterations
         << ",\n  \"depth_normal_consistency\": " << (options.depth_normal_consistency ? "true" : "false")
+        << ",\n  \"refine\": " << (options.refine ? "true" : "false")
         << ",\n  \"ms_per_frame\": " << wall_ms << ",\n  \"median_frame_ms\": " << median_ms
         << ",\n  \"stage_ms_per_frame\": {";
     bool first = true;

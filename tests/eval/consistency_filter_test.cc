@@ -1,9 +1,9 @@
 // The multi-view consistency filter keeps a pixel only where enough source views agree on its depth.
-#include "urbanmvs/mvs/consistency_filter.h"
+#include "urbanmvs/eval/consistency_filter.h"
 
 #include <gtest/gtest.h>
 
-namespace urbanmvs::mvs {
+namespace urbanmvs::eval {
 namespace {
 
 PinholeCamera Camera() {
@@ -70,4 +70,4 @@ TEST(ConsistencyFilter, RejectsBadOptionsAndMismatchedMaps) {
 }
 
 }  // namespace
-}  // namespace urbanmvs::mvs
+}  // namespace urbanmvs::eval

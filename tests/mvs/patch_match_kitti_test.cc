@@ -6,13 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "test_data.h"
-#include "urbanmvs/eval/depth_metrics.h"
-#include "urbanmvs/eval/lidar_ground_truth.h"
-#include "urbanmvs/eval/metrics_accumulator.h"
 #include "urbanmvs/eval/metrics_report.h"
+#include "urbanmvs/eval/sequence_evaluation.h"
 #include "urbanmvs/io/config.h"
 #include "urbanmvs/io/kitti_odometry.h"
-#include "urbanmvs/mvs/consistency_filter.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/mvs/source_views.h"
 
@@ -41,21 +38,14 @@ TEST(PatchMatchKitti, HalfResolutionFrames10To14) {
 
   std::vector<Pose> poses;
   for (const Frame& f : seq.frames) poses.push_back(f.T_world_camera);
-  const auto sources = mvs::SelectSourceViews(poses, options);
-  eval::MetricsAccumulator dense, filtered;
-  for (int i = 2; i <= 6; ++i) {  // frames 10..14
-    const Frame& f = seq.frames[i];
-    EXPECT_EQ(sources[i].sources, (std::vector<int>{i - 1, i + 1, i - 2, i + 2}));
-    const ImageF gt = eval::GroundTruthFromLidar(seq.scans[i], seq.T_camera_lidar, f.camera);
-    dense.Add(f.name, eval::ComputeDepthMetrics(maps[i].depth, gt));
-    std::vector<mvs::DepthView> views;
-    for (int s : sources[i].sources) {
-      views.push_back({&maps[s].depth, seq.frames[s].camera, seq.frames[s].T_world_camera});
-    }
-    const ImageF kept = mvs::FilterConsistentDepth({&maps[i].depth, f.camera, f.T_world_camera}, views,
-                                                   mvs::ConsistencyOptions());
-    filtered.Add(f.name, eval::ComputeDepthMetrics(kept, gt));
-  }
+  std::vector<std::vector<int>> sources;
+  for (const auto& s : mvs::SelectSourceViews(poses, options)) sources.push_back(s.sources);
+  for (int i = 2; i <= 6; ++i) EXPECT_EQ(sources[i], (std::vector<int>{i - 1, i + 1, i - 2, i + 2}));
+  std::vector<ImageF> depth;
+  for (const DepthNormalMaps& m : maps) depth.push_back(m.depth);
+  const eval::SequenceEvaluation q = eval::EvaluateSequence(seq, depth, sources, {2, 3, 4, 5, 6});
+  const eval::MetricsAccumulator& dense = q.dense;
+  const eval::MetricsAccumulator& filtered = q.filtered;
   std::printf("dense:\n%smv-filtered:\n%s", eval::FormatMetricsTable(dense).c_str(),
               eval::FormatMetricsTable(filtered).c_str());
   const eval::DepthMetrics d = dense.Mean(), m = filtered.Mean();

@@ -1,13 +1,14 @@
-#include "urbanmvs/mvs/consistency_filter.h"
+#include "urbanmvs/eval/consistency_filter.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "frame_view_builder.h"
+#include "urbanmvs/hd/conversions.h"
+#include "urbanmvs/hd/reprojection.h"
 #include "urbanmvs/core/options.h"
 #include "urbanmvs/core/parallel.h"
 
-namespace urbanmvs::mvs {
+namespace urbanmvs::eval {
 
 bool ConsistencyOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GE(min_views, 1);
@@ -21,15 +22,15 @@ ImageF FilterConsistentDepth(const DepthView& ref, const std::vector<DepthView>&
   std::string error;
   if (!options.Check(&error)) throw std::invalid_argument("ConsistencyOptions: " + error);
   const ImageF& depth = *ref.depth;
-  const hd::Intrinsics K0 = internal::ToIntrinsics(ref.camera);
+  const hd::Intrinsics K0 = hd::ToIntrinsics(ref.camera);
   std::vector<hd::Intrinsics> Ks;
   std::vector<hd::Rigid> Ts;
   for (const DepthView& s : sources) {
     if (!s.depth->SameShape(s.camera.width, s.camera.height)) {
       throw std::invalid_argument("FilterConsistentDepth: a source depth map does not match its camera");
     }
-    Ks.push_back(internal::ToIntrinsics(s.camera));
-    Ts.push_back(internal::ToRigid(s.T_world_camera.inverse() * ref.T_world_camera));
+    Ks.push_back(hd::ToIntrinsics(s.camera));
+    Ts.push_back(hd::ToRigid(s.T_world_camera.inverse() * ref.T_world_camera));
   }
   ImageF out(depth.width(), depth.height(), 1, 0.f);
   if (num_consistent != nullptr) *num_consistent = ImageU8(depth.width(), depth.height(), 1, 0);
@@ -54,4 +55,4 @@ ImageF FilterConsistentDepth(const DepthView& ref, const std::vector<DepthView>&
   return out;
 }
 
-}  // namespace urbanmvs::mvs
+}  // namespace urbanmvs::eval

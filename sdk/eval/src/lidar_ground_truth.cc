@@ -129,4 +129,8 @@ ImageF GroundTruthFromLidar(const LidarScan& scan, const Pose& T_camera_lidar,
   return gt;
 }
 
+int ScaledOcclusionWindow(double fx) {
+  return std::max(3, 2 * static_cast<int>(std::lround(3.0 * fx / 721.5)) + 1);
+}
+
 }  // namespace urbanmvs::eval

@@ -10,6 +10,7 @@
 #include "byte_codec.h"
 #include "frame_check.h"
 #include "impl/fusion_impl.h"
+#include "urbanmvs/hd/conversions.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/parallel.h"
@@ -23,24 +24,8 @@ constexpr uint32_t kStateVersion = 1;
 const char* const kStateSource = "fusion state";
 constexpr double kPi = 3.14159265358979323846;
 
-hd::Intrinsics ToIntrinsics(const PinholeCamera& c) {
-  return {static_cast<float>(c.fx),
-          static_cast<float>(c.fy),
-          static_cast<float>(c.cx),
-          static_cast<float>(c.cy),
-          c.width,
-          c.height};
-}
-
-hd::Rigid ToRigid(const Pose& T) {
-  hd::Rigid r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r.R.m[3 * i + j] = static_cast<float>(T.linear()(i, j));
-  }
-  r.t = {static_cast<float>(T.translation().x()), static_cast<float>(T.translation().y()),
-         static_cast<float>(T.translation().z())};
-  return r;
-}
+using hd::ToIntrinsics;
+using hd::ToRigid;
 
 // A frame in the window: what fusion needs of it, and which of its pixels are already in the cloud.
 struct WindowFrame {

@@ -31,32 +31,6 @@ impl::FrameView BuildFrameView(const LevelTask& task, const FrameViewParts& part
   return v;
 }
 
-PinholeCamera ToCamera(const hd::Intrinsics& k) {
-  PinholeCamera c;
-  c.width = k.width;
-  c.height = k.height;
-  c.fx = k.fx;
-  c.fy = k.fy;
-  c.cx = k.cx;
-  c.cy = k.cy;
-  return c;
-}
-
-hd::Rigid ToRigid(const Pose& T) {
-  hd::Rigid r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r.R.m[3 * i + j] = static_cast<float>(T.linear()(i, j));
-  }
-  r.t = {static_cast<float>(T.translation().x()), static_cast<float>(T.translation().y()),
-         static_cast<float>(T.translation().z())};
-  return r;
-}
-
-hd::Intrinsics ToIntrinsics(const PinholeCamera& c) {
-  return {static_cast<float>(c.fx), static_cast<float>(c.fy), static_cast<float>(c.cx),
-          static_cast<float>(c.cy), c.width, c.height};
-}
-
 DepthNormalMaps ToMaps(const LevelTask& task, const impl::Plane* planes, const float* costs,
                        const uint32_t* views, const uint8_t* mask) {
   const int w = task.K.width, h = task.K.height;

@@ -5,8 +5,7 @@
 #include <vector>
 
 #include "backend.h"
-#include "urbanmvs/core/camera.h"
-#include "urbanmvs/core/pose.h"
+#include "urbanmvs/hd/conversions.h"
 
 namespace urbanmvs::mvs::internal {
 
@@ -41,9 +40,9 @@ inline float PerturbationScale(int iteration) {
   return 1.f / static_cast<float>(1 << (iteration < 20 ? iteration : 20));
 }
 
-PinholeCamera ToCamera(const hd::Intrinsics& k);
-hd::Rigid ToRigid(const Pose& T);
-hd::Intrinsics ToIntrinsics(const PinholeCamera& c);
+using hd::ToCamera;
+using hd::ToIntrinsics;
+using hd::ToRigid;
 
 // Planes -> output maps: depth (0 where masked or outside [min_depth, max_depth]), normal, cost,
 // confidence = clip(1 - cost, 0, 1) (0 without depth), selected views.

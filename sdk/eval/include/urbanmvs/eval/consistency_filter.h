@@ -11,7 +11,7 @@
 #include "urbanmvs/core/image.h"
 #include "urbanmvs/core/pose.h"
 
-namespace urbanmvs::mvs {
+namespace urbanmvs::eval {
 
 struct ConsistencyOptions {
   int min_views = 2;                 // N_min, >= 1
@@ -33,4 +33,4 @@ struct DepthView {
 ImageF FilterConsistentDepth(const DepthView& ref, const std::vector<DepthView>& sources,
                              const ConsistencyOptions& options, ImageU8* num_consistent = nullptr);
 
-}  // namespace urbanmvs::mvs
+}  // namespace urbanmvs::eval
