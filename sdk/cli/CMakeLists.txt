@@ -10,10 +10,11 @@ add_executable(urbanmvs main.cc commands.cc
   simulate_command.cc
   depth_command.cc
   seed_study_command.cc
-  reconstruct_command.cc)
+  reconstruct_command.cc
+  ablation_command.cc)
 target_link_libraries(urbanmvs PRIVATE urbanmvs_cli_args urbanmvs::io urbanmvs::sim urbanmvs::eval
   urbanmvs::mvs)
 target_link_libraries(urbanmvs PRIVATE urbanmvs::sensors urbanmvs::refine urbanmvs::fusion urbanmvs::map
-  urbanmvs::export)
+  urbanmvs::export urbanmvs::gpu)
 urbanmvs_set_warnings(urbanmvs)
 install(TARGETS urbanmvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,6 +9,7 @@ int RunEval(int argc, char** argv);
 int RunDepth(int argc, char** argv);
 int RunSeedStudy(int argc, char** argv);
 int RunReconstruct(int argc, char** argv);
+int RunAblation(int argc, char** argv);
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
@@ -18,6 +19,7 @@ const std::vector<Command>& Commands() {
       {"reconstruct", "dense 3D map: seeds, PatchMatch, refiner, fusion, tiles (default: synthetic street)",
        RunReconstruct},
       {"depth", "PatchMatch depth and normal maps of a dataset's frames", RunDepth},
+      {"ablation", "the paper's ablation table (MS, KP, GC, Ref) against LiDAR ground truth", RunAblation},
       {"seed-study", "RMSE vs number of seeds per provider, scored on held-out LiDAR (CSV + plot)", RunSeedStudy},
   };
   return commands;
