@@ -1,20 +1,35 @@
-# The `urbanmvs` executable: argument parsing and one file per subcommand (<name>_command.cc).
-# The flag parser is a small library of its own: the benchmark programs parse their flags with it too.
+# The `urbanmvs` executable: argument parsing and one file per subcommand (<name>_command.cc), listed in the
+# command table of commands.cc. The flag parser is a small library of its own: the benchmark programs parse
+# their flags with it too.
 add_library(urbanmvs_cli_args STATIC args.cc)
 target_include_directories(urbanmvs_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 urbanmvs_set_warnings(urbanmvs_cli_args)
 
-add_executable(urbanmvs main.cc commands.cc
+# Commands that need no PCL.
+add_library(urbanmvs_cli_commands OBJECT
   info_command.cc
   eval_command.cc
   simulate_command.cc
   depth_command.cc
   seed_study_command.cc
-  reconstruct_command.cc
   ablation_command.cc)
-target_link_libraries(urbanmvs PRIVATE urbanmvs_cli_args urbanmvs::io urbanmvs::sim urbanmvs::eval
-  urbanmvs::mvs)
-target_link_libraries(urbanmvs PRIVATE urbanmvs::sensors urbanmvs::refine urbanmvs::fusion urbanmvs::map
-  urbanmvs::export urbanmvs::gpu)
+target_link_libraries(urbanmvs_cli_commands PUBLIC urbanmvs_cli_args urbanmvs::io urbanmvs::sim
+  urbanmvs::eval urbanmvs::mvs urbanmvs::sensors urbanmvs::refine urbanmvs::fusion urbanmvs::map
+  urbanmvs::gpu)
+urbanmvs_set_warnings(urbanmvs_cli_commands)
+
+# urbanmvs: every command; `reconstruct` exports PCD tiles (PCL) and `export` exports an existing map.
+add_executable(urbanmvs main.cc commands.cc reconstruct_command.cc export_command.cc)
+target_compile_definitions(urbanmvs PRIVATE URBANMVS_CLI_WITH_EXPORT=1)
+target_link_libraries(urbanmvs PRIVATE urbanmvs_cli_commands urbanmvs::export)
 urbanmvs_set_warnings(urbanmvs)
 install(TARGETS urbanmvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# urbanmvs-gpu: the same commands without PCL (whose VTK closure is ~90 MB), small enough to copy to GPU
+# machines; its `reconstruct` writes the tile map and leaves the export to `urbanmvs export`.
+add_executable(urbanmvs-gpu main.cc commands.cc reconstruct_command.cc)
+target_link_libraries(urbanmvs-gpu PRIVATE urbanmvs_cli_commands)
+# Only the (header-only) export options, to accept the config's export: section.
+target_include_directories(urbanmvs-gpu PRIVATE ${PROJECT_SOURCE_DIR}/sdk/export/include)
+urbanmvs_set_warnings(urbanmvs-gpu)
+install(TARGETS urbanmvs-gpu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

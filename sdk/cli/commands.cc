@@ -10,6 +10,9 @@ int RunDepth(int argc, char** argv);
 int RunSeedStudy(int argc, char** argv);
 int RunReconstruct(int argc, char** argv);
 int RunAblation(int argc, char** argv);
+#ifdef URBANMVS_CLI_WITH_EXPORT
+int RunExport(int argc, char** argv);
+#endif
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
@@ -20,6 +23,9 @@ const std::vector<Command>& Commands() {
        RunReconstruct},
       {"depth", "PatchMatch depth and normal maps of a dataset's frames", RunDepth},
       {"ablation", "the paper's ablation table (MS, KP, GC, Ref) against LiDAR ground truth", RunAblation},
+#ifdef URBANMVS_CLI_WITH_EXPORT
+      {"export", "export a tile map as PCD/PLY/LAS tiles with Autoware metadata", RunExport},
+#endif
       {"seed-study", "RMSE vs number of seeds per provider, scored on held-out LiDAR (CSV + plot)", RunSeedStudy},
   };
   return commands;

@@ -12,7 +12,7 @@
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
 #include "urbanmvs/core/timer.h"
-#include "urbanmvs/export/map_export.h"
+#include "urbanmvs/export/map_export.h"  // ExportOptions only, unless URBANMVS_CLI_WITH_EXPORT
 #include "urbanmvs/fusion/streaming_fusion.h"
 #include "urbanmvs/io/config.h"
 #include "urbanmvs/io/dataset.h"
@@ -95,7 +95,9 @@ int RunReconstruct(int argc, char** argv) {
   CheckOrThrow(s.refine.Check(&error), "refine", error);
   CheckOrThrow(s.fusion.Check(&error), "fusion", error);
   CheckOrThrow(s.map.Check(&error), "map", error);
+#ifdef URBANMVS_CLI_WITH_EXPORT
   CheckOrThrow(s.export_options.Check(&error), "export", error);
+#endif
 
   // --- Input ---------------------------------------------------------------------------------------
   Timer total;
@@ -183,8 +185,13 @@ int RunReconstruct(int argc, char** argv) {
 
   // --- Export ------------------------------------------------------------------------------------
   Timer export_timer;
-  const map_export::ExportSummary exported =
-      map_export::ExportMap(out.string(), (out / "export").string(), s.export_options);
+#ifdef URBANMVS_CLI_WITH_EXPORT
+  const size_t exported_files =
+      map_export::ExportMap(out.string(), (out / "export").string(), s.export_options).files.size();
+#else
+  const size_t exported_files = 0;
+  LogInfo(StrCat("reconstruct: this build has no PCL; export the map with `urbanmvs export ", out.string(), "`"));
+#endif
   const double export_seconds = export_timer.Seconds();
 
   const mvs::PatchMatchStats& st = patch_match.stats();
@@ -198,7 +205,7 @@ int RunReconstruct(int argc, char** argv) {
               1e3 * fusion.stats().seconds / frames_done, input_seconds, export_seconds,
               total.Seconds());
   std::printf("map: %s (export: %s, %zu files)\n", out.string().c_str(), (out / "export").string().c_str(),
-              exported.files.size());
+              exported_files);
   return 0;
 }
 
