@@ -24,6 +24,41 @@ def read_calib(path):
     return calib
 
 
+def pack_colmap(src, dst):
+    """The COLMAP text model without the keypoints that have no 3D point (most of images.txt), the tracks'
+    keypoint indices renumbered accordingly."""
+    os.makedirs(dst, exist_ok=True)
+    shutil.copy(os.path.join(src, "cameras.txt"), dst)
+    remap = {}  # (image_id, old point2D index) -> new index
+    out = []
+    with open(os.path.join(src, "images.txt")) as f:
+        lines = [l for l in f.read().splitlines()]
+    body = [l for l in lines if not l.startswith("#")]
+    for k in range(0, len(body) - 1, 2):
+        header, points = body[k], body[k + 1].split()
+        image_id = int(header.split()[0])
+        kept = []
+        for j in range(len(points) // 3):
+            x, y, pid = points[3 * j], points[3 * j + 1], points[3 * j + 2]
+            if pid != "-1":
+                remap[(image_id, j)] = len(kept)
+                kept.append(f"{x} {y} {pid}")
+        out += [header, " ".join(kept)]
+    with open(os.path.join(dst, "images.txt"), "w") as f:
+        f.write("\n".join(out) + "\n")
+    with open(os.path.join(src, "points3D.txt")) as f, open(os.path.join(dst, "points3D.txt"), "w") as g:
+        for line in f:
+            if line.startswith("#"):
+                continue
+            v = line.split()
+            track = v[8:]
+            new = []
+            for j in range(0, len(track), 2):
+                image_id, idx = int(track[j]), int(track[j + 1])
+                new += [str(image_id), str(remap[(image_id, idx)])]
+            g.write(" ".join(v[:8] + new) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("src")
@@ -39,8 +74,7 @@ def main():
     for p in os.listdir(os.path.join(args.src, "poses")):
         shutil.copy(os.path.join(args.src, "poses", p), os.path.join(args.dst, "poses"))
     if args.keep_colmap:
-        shutil.copytree(os.path.join(args.src, "colmap_sparse"), os.path.join(args.dst, "colmap_sparse"),
-                        dirs_exist_ok=True)
+        pack_colmap(os.path.join(args.src, "colmap_sparse"), os.path.join(args.dst, "colmap_sparse"))
     calib = read_calib(os.path.join(args.src, "calib.txt"))
     P2 = calib["P2"].reshape(3, 4)
     Tr = np.vstack([calib["Tr"].reshape(3, 4), [0, 0, 0, 1]])

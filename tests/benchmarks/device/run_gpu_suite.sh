@@ -16,6 +16,7 @@ run() {  # name timeout command...
   echo "=== $name: rc=$rc, $(( $(date +%s) - start )) s" | tee -a "$LOG"
 }
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv | tee -a "$LOG"
+SAN=$(command -v compute-sanitizer || ls /usr/local/cuda*/bin/compute-sanitizer 2>/dev/null | head -1)
 . "$(dirname "$0")/suite_${1:-default}.sh"
 tar czf "$OUT/json.tgz" -C "$OUT" json
 grep -E "^===|per frame|^mean" "$LOG" | tail -60
