@@ -15,3 +15,9 @@ urbanmvs_add_test(refine_cuda_test
   SOURCES refine_cuda_test.cc
   DEPS urbanmvs::refine urbanmvs_refine_test_scene urbanmvs::gpu
   TIMEOUT 600)
+
+# PatchMatch's `Ref` hook with the refiner behind it (CPU backend).
+urbanmvs_add_test(refine_patch_match_test
+  SOURCES patch_match_refine_test.cc
+  DEPS urbanmvs::refine urbanmvs::mvs urbanmvs::sim
+  TIMEOUT 900)
