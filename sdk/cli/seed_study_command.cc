@@ -143,6 +143,8 @@ int RunSeedStudy(int argc, char** argv) {
   if (args.Positional().size() != 1) throw UsageError("expected one DATASET (see --help)");
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
   const std::string path = args.Positional()[0];
+  if (std::error_code ec; !fs::exists(path, ec))
+    throw InputError(path, "dataset folder does not exist");
 
   const io::Config config =
       args.Has("config") ? io::Config::Load(args.Get("config")) : io::Config();
