@@ -58,6 +58,8 @@ patch_match:
   # Seeds (any seed provider): Gaussian perturbation of seeded hypotheses.
   seed_depth_noise: 0.02        # relative depth sigma
   seed_normal_noise_deg: 3.0    # degrees
+  seed_prior_sigma: 0.05        # seeded pixels keep a soft prior (relative depth width) at every level;
+                                # 0 = seeds only initialize the coarsest level (the paper)
   # Execution.
   random_seed: 0                # counter-based random numbers: same seed, same result
   num_threads: 0                # CPU threads; 0 = all cores

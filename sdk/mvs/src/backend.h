@@ -58,6 +58,10 @@ class Backend {
   virtual void SetPriors(const LevelTask& task, const std::vector<impl::Plane>& priors,
                          float adopt_threshold) = 0;
   virtual void ClearPriors(const LevelTask& task) = 0;
+  // Per-pixel seed planes of this level (depth 0 = none), kept until the level is released: the seed
+  // prior of every pass. Pixels whose cost is >= adopt_threshold restart from their seed.
+  virtual void SetSeeds(const LevelTask& task, const std::vector<impl::Plane>& seeds,
+                        float adopt_threshold) = 0;
   // A snapshot of the current depth for the neighbours' geometric passes.
   virtual void Publish(const LevelTask& task, int stage) = 0;
   virtual void Unpublish(int frame, int stage) = 0;

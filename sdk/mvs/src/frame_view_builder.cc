@@ -23,6 +23,7 @@ impl::FrameView BuildFrameView(const LevelTask& task, const FrameViewParts& part
   v.costs = parts.costs;
   v.views = parts.views;
   v.priors = parts.priors;
+  v.seeds = parts.seeds;
   v.min_depth = task.min_depth;
   v.max_depth = task.max_depth;
   v.cost = task.cost;

@@ -27,6 +27,7 @@ struct FrameViewParts {
   float* costs = nullptr;
   uint32_t* views = nullptr;
   const impl::Plane* priors = nullptr;
+  const impl::Plane* seeds = nullptr;
 };
 
 impl::FrameView BuildFrameView(const LevelTask& task, const FrameViewParts& parts);

@@ -41,11 +41,13 @@ ImageU8 DownsampleMask(const ImageU8& mask) {
   return out;
 }
 
-// Seeds at a coarser level: per block of 2^level pixels, the seeded pixel nearest the block's centre.
+// Seeds at a level: per block of 2^level pixels, the seeded pixel nearest the block's centre. `depth` and
+// `normal` (3 per pixel) for the initialization; `planes` (depth 0 = none) for the seed prior.
 void SeedsAtLevel(const SeedMap& seeds, int level, int width, int height, std::vector<float>* depth,
-                  std::vector<float>* normal) {
+                  std::vector<float>* normal, std::vector<impl::Plane>* planes) {
   depth->assign(static_cast<size_t>(width) * height, 0.f);
   normal->assign(static_cast<size_t>(width) * height * 3, 0.f);
+  planes->assign(static_cast<size_t>(width) * height, impl::Plane{0.f, 0.f, -1.f, 0.f});
   const int f = 1 << level;
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
@@ -67,6 +69,9 @@ void SeedsAtLevel(const SeedMap& seeds, int level, int width, int height, std::v
       const size_t i = static_cast<size_t>(y) * width + x;
       (*depth)[i] = seeds.depth(bx, by);
       for (int c = 0; c < 3; ++c) (*normal)[3 * i + c] = seeds.normal(bx, by, c);
+      hd::Vec3f n{seeds.normal(bx, by, 0), seeds.normal(bx, by, 1), seeds.normal(bx, by, 2)};
+      if (!(hd::Dot(n, n) > 0.5f)) n = {0.f, 0.f, -1.f};
+      (*planes)[i] = impl::MakePlane(hd::Normalized(n), seeds.depth(bx, by));
     }
   }
 }
@@ -130,6 +135,7 @@ struct PatchMatch::Impl {
     p.lambda_rep = options.lambda_rep;
     p.tau = options.tau;
     p.lambda_cons = options.lambda_cons;
+    p.seed_sigma = options.seed_prior_sigma;
     return p;
   }
 
@@ -186,16 +192,18 @@ struct PatchMatch::Impl {
     impl::PassParams pass = BasePass();
     if (stage.kind == Stage::kPhotometric) {
       Timer timer;
-      if (stage.level == coarsest) {
-        std::vector<float> depth, normal;
-        {
-          std::lock_guard<std::mutex> lock(state_mutex);
-          const auto it = seeds.find(frame);
-          if (it != seeds.end() && !it->second.empty()) {
-            SeedsAtLevel(it->second, stage.level, task.K.width, task.K.height, &depth, &normal);
-          }
-          if (it != seeds.end()) seeds.erase(it);
+      std::vector<float> depth, normal;
+      std::vector<impl::Plane> seed_planes;
+      {
+        std::lock_guard<std::mutex> lock(state_mutex);
+        const auto it = seeds.find(frame);
+        if (it != seeds.end() && !it->second.empty()) {
+          SeedsAtLevel(it->second, stage.level, task.K.width, task.K.height, &depth, &normal,
+                       &seed_planes);
         }
+        if (it != seeds.end() && (stage.level == 0 || options.seed_prior_sigma <= 0.f)) seeds.erase(it);
+      }
+      if (stage.level == coarsest) {
         impl::SeedView sv;
         sv.depth = depth.empty() ? nullptr : depth.data();
         sv.normal = normal.empty() ? nullptr : normal.data();
@@ -209,6 +217,11 @@ struct PatchMatch::Impl {
         up.sigma_range = options.upsample_sigma_range;
         up.radius = options.upsample_radius;
         backend->Upsample(task, up);
+      }
+      if (!seed_planes.empty() && options.seed_prior_sigma > 0.f) {
+        // The seed prior of this level; at finer levels unreliable pixels restart from their seed.
+        backend->SetSeeds(task, seed_planes,
+                          stage.level == coarsest ? impl::kMaxCost + 1.f : options.support_cost_threshold);
       }
       backend->Synchronize(task);
       AddTime(&PatchMatchStats::initialize, timer.Seconds());

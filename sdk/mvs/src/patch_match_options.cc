@@ -57,6 +57,7 @@ bool PatchMatchOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GE(detail_margin, 0.f);
   URBANMVS_CHECK_OPTION_GE(seed_depth_noise, 0.f);
   URBANMVS_CHECK_OPTION_GE(seed_normal_noise_deg, 0.f);
+  URBANMVS_CHECK_OPTION_GE(seed_prior_sigma, 0.f);
   URBANMVS_CHECK_OPTION_GE(num_threads, 0);
   URBANMVS_CHECK_OPTION_GE(gpu_streams, 1);
   return true;

@@ -15,6 +15,7 @@ struct CpuLevel {
   std::vector<float> costs;
   std::vector<uint32_t> views;
   std::vector<impl::Plane> priors;  // empty = no planar priors
+  std::vector<impl::Plane> seeds;   // empty = no seeds
   std::vector<impl::Plane> upsampled;
   std::vector<float> upsampled_costs;
 };
@@ -135,7 +136,17 @@ class CpuBackend final : public Backend {
     level.priors = priors;
     const impl::FrameView view = View(task, level, -1);
     ForEachPixel(task, [&](int x, int y) {
-      if (impl::AdoptPrior(view, x, y, adopt_threshold)) InitializeCost(view, x, y);
+      if (impl::AdoptPrior(view, view.priors, x, y, adopt_threshold)) InitializeCost(view, x, y);
+    });
+  }
+
+  void SetSeeds(const LevelTask& task, const std::vector<impl::Plane>& seeds,
+                float adopt_threshold) override {
+    CpuLevel& level = Level(task);
+    level.seeds = seeds;
+    const impl::FrameView view = View(task, level, -1);
+    ForEachPixel(task, [&](int x, int y) {
+      if (impl::AdoptPrior(view, view.seeds, x, y, adopt_threshold)) InitializeCost(view, x, y);
     });
   }
 
@@ -266,6 +277,7 @@ class CpuBackend final : public Backend {
     parts.costs = level.costs.data();
     parts.views = level.views.data();
     parts.priors = level.priors.empty() ? nullptr : level.priors.data();
+    parts.seeds = level.seeds.empty() ? nullptr : level.seeds.data();
     return BuildFrameView(task, parts);
   }
 

@@ -27,6 +27,7 @@ struct CudaLevel {
   DeviceBuffer<float> costs;
   DeviceBuffer<uint32_t> views;
   DeviceBuffer<impl::Plane> priors;
+  DeviceBuffer<impl::Plane> seeds;
   DeviceBuffer<impl::Plane> upsampled;
   DeviceBuffer<float> upsampled_costs;
 };
@@ -182,12 +183,26 @@ class CudaBackend final : public Backend {
     level.priors.Upload(priors.data(), n, stream);
     const impl::FrameView view = View(task, level, -1);
     DeviceBuffer<uint8_t> adopted(n, stream);
-    kernels_.adopt_priors(view, adopt_threshold, adopted.data(), stream);
+    kernels_.adopt_priors(view, view.priors, adopt_threshold, adopted.data(), stream);
     InitializeCosts(task, view, adopted.data());
     UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));  // `priors` (host) and `adopted` die here
   }
 
   void ClearPriors(const LevelTask& task) override { Level(task).priors = DeviceBuffer<impl::Plane>(); }
+
+  void SetSeeds(const LevelTask& task, const std::vector<impl::Plane>& seeds,
+                float adopt_threshold) override {
+    cudaStream_t stream = Stream(task);
+    CudaLevel& level = Level(task);
+    const size_t n = NumPixels(task);
+    level.seeds = DeviceBuffer<impl::Plane>(n, stream);
+    level.seeds.Upload(seeds.data(), n, stream);
+    const impl::FrameView view = View(task, level, -1);
+    DeviceBuffer<uint8_t> adopted(n, stream);
+    kernels_.adopt_priors(view, view.seeds, adopt_threshold, adopted.data(), stream);
+    InitializeCosts(task, view, adopted.data());
+    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+  }
 
   void Publish(const LevelTask& task, int stage) override {
     cudaStream_t stream = Stream(task);
@@ -347,6 +362,7 @@ class CudaBackend final : public Backend {
     parts.costs = level.costs.data();
     parts.views = level.views.data();
     parts.priors = level.priors.empty() ? nullptr : level.priors.data();
+    parts.seeds = level.seeds.empty() ? nullptr : level.seeds.data();
     return BuildFrameView(task, parts);
   }
 

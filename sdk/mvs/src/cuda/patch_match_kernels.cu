@@ -76,11 +76,12 @@ __global__ void SupportKernel(impl::FrameView f, int cell, float threshold, int 
   found[i] = impl::CellSupportPoint(f, cx, cy, cell, threshold, &points[i]);
 }
 
-__global__ void AdoptPriorKernel(impl::FrameView f, float threshold, uint8_t* adopted) {
+__global__ void AdoptPriorKernel(impl::FrameView f, const impl::Plane* priors, float threshold,
+                                 uint8_t* adopted) {
   const int x = blockIdx.x * blockDim.x + threadIdx.x;
   const int y = blockIdx.y * blockDim.y + threadIdx.y;
   if (x >= f.K0.width || y >= f.K0.height) return;
-  adopted[y * f.K0.width + x] = impl::AdoptPrior(f, x, y, threshold);
+  adopted[y * f.K0.width + x] = impl::AdoptPrior(f, priors, x, y, threshold);
 }
 
 __global__ void DepthOfPlanesKernel(const impl::Plane* planes, float* depth, int n) {
@@ -143,9 +144,10 @@ void SupportPoints(const impl::FrameView& f, int cell, float threshold, int cell
   UMVS_CUDA_CHECK_LAUNCH();
 }
 
-void AdoptPriors(const impl::FrameView& f, float threshold, uint8_t* adopted, cudaStream_t stream) {
-  AdoptPriorKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0, stream>>>(f, threshold,
-                                                                                             adopted);
+void AdoptPriors(const impl::FrameView& f, const impl::Plane* priors, float threshold, uint8_t* adopted,
+                 cudaStream_t stream) {
+  AdoptPriorKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0, stream>>>(
+      f, priors, threshold, adopted);
   UMVS_CUDA_CHECK_LAUNCH();
 }
 

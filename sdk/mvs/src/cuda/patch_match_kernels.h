@@ -23,7 +23,9 @@ struct KernelSet {
                           float margin, cudaStream_t stream);
   void (*support_points)(const impl::FrameView& f, int cell, float threshold, int cells_x, int cells_y,
                          impl::SupportPoint* points, uint8_t* found, cudaStream_t stream);
-  void (*adopt_priors)(const impl::FrameView& f, float threshold, uint8_t* adopted, cudaStream_t stream);
+  // Pixels whose cost is >= threshold restart from `priors` (the planar priors or the seeds).
+  void (*adopt_priors)(const impl::FrameView& f, const impl::Plane* priors, float threshold,
+                       uint8_t* adopted, cudaStream_t stream);
   void (*depth_of_planes)(const impl::Plane* planes, float* depth, int n, cudaStream_t stream);
 };
 

@@ -8,6 +8,7 @@
 //   costs   aggregated photometric cost (1 - NCC, in [0, 2]) of the current hypothesis.
 //   views   bitmask of the source views selected for the pixel by the last evaluation.
 //   priors  optional planar prior per pixel (depth 0 = none).
+//   seeds   optional seed plane per pixel at this level (depth 0 = none): the seed prior.
 // A red-black update writes only pixels of one colour ((x + y) % 2 == colour) and reads only pixels of the
 // other colour, so the result does not depend on the order in which pixels are processed.
 #pragma once
@@ -89,6 +90,7 @@ struct FrameView {
   float* costs = nullptr;
   uint32_t* views = nullptr;
   const Plane* priors = nullptr;
+  const Plane* seeds = nullptr;
   float min_depth = 0.f, max_depth = 0.f;
   CostParams cost;
   uint32_t key0 = 0, key1 = 0;  // random-number key: (seed, frame/level)
@@ -108,6 +110,7 @@ struct PassParams {
   float tau = 2.f;             // pixels
   bool consistency = false;    // depth-normal consistency term lambda_cons * L_cons
   float lambda_cons = 0.1f;
+  float seed_sigma = 0.05f;    // relative depth: width of the seed prior (seeded pixels, every pass)
 };
 
 // ---------------------------------------------------------------------------------------------------
@@ -335,14 +338,18 @@ UMVS_HD float Aggregate(const FrameView& f, const float* costs, const float* wei
   return s / sum_w;
 }
 
-// The selection score (lower is better) of a hypothesis whose aggregated photometric cost is `photo`:
-// photometric only; or -log(exp(-c^2 / 0.18) (0.5 + exp(-dd^2 / 2 sd^2) exp(-da^2 / 2 sa^2))) with a
-// planar prior; or, in geometric passes, photo + sum_i w_i lambda_rep L_rep_i / sum w + lambda_cons L_cons.
+// The selection score (lower is better) of a hypothesis whose aggregated photometric cost is `photo`.
+// The base is the photometric cost, plus in geometric passes sum_i w_i lambda_rep L_rep_i / sum w +
+// lambda_cons L_cons. With a prior plane the score is ACMP's -log(exp(-b^2 / 0.18) (0.5 + G)) =
+// b^2 / 0.18 - log(0.5 + G), where G measures the agreement with the prior: for a seeded pixel (every
+// pass) G = exp(-dd^2 / 2 (seed_sigma d_seed)^2) with dd the depth difference to the seed; for the planar
+// prior (planar passes) G = exp(-dd^2 / 2 sigma_d^2) exp(-da^2 / 2 sigma_a^2) with da the normal angle.
+// A seed therefore survives unless photometric evidence clearly beats it.
 template <int kViews>
 UMVS_HD float Score(const FrameView& f, const PassParams& pass, int x, int y, const Plane& h,
-                    float photo, const float* weights, float sum_w, const Plane* prior) {
+                    float photo, const float* weights, float sum_w, const Plane* prior, bool seeded) {
+  float base = photo;
   if (pass.geometric) {
-    float s = photo;
     if (h.depth > 0.f && DepthInRange(f, h.depth)) {
       float rep = 0.f;
 #if defined(__CUDA_ARCH__)
@@ -353,22 +360,25 @@ UMVS_HD float Score(const FrameView& f, const PassParams& pass, int x, int y, co
           rep += weights[i] * ReprojectionTerm(f, f.src[i], x, y, h.depth, pass.tau);
         }
       }
-      s += pass.lambda_rep * rep / sum_w;
-      if (pass.consistency) s += pass.lambda_cons * ConsistencyTerm(f, x, y, h);
+      base += pass.lambda_rep * rep / sum_w;
+      if (pass.consistency) base += pass.lambda_cons * ConsistencyTerm(f, x, y, h);
     } else {
-      s += pass.lambda_rep * pass.tau;
+      base += pass.lambda_rep * pass.tau;
     }
-    return s;
   }
-  if (pass.planar && prior != nullptr) {
-    const float dd = h.depth - prior->depth;
+  if (prior == nullptr) return base;
+  const float dd = h.depth - prior->depth;
+  float g;
+  if (seeded) {
+    const float sd = pass.seed_sigma * prior->depth;
+    g = hd::Exp(-dd * dd / (2.f * sd * sd));
+  } else {
     const float cos_a = fminf(1.f, fmaxf(-1.f, hd::Dot(NormalOf(h), NormalOf(*prior))));
     const float da = hd::Acos(cos_a);
-    const float p = hd::Exp(-dd * dd / (2.f * pass.sigma_depth * pass.sigma_depth)) *
-                    hd::Exp(-da * da / (2.f * pass.sigma_angle * pass.sigma_angle));
-    return photo * photo / 0.18f - hd::Log(0.5f + p);
+    g = hd::Exp(-dd * dd / (2.f * pass.sigma_depth * pass.sigma_depth)) *
+        hd::Exp(-da * da / (2.f * pass.sigma_angle * pass.sigma_angle));
   }
-  return photo;
+  return base * base / 0.18f - hd::Log(0.5f + g);
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -537,20 +547,26 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
 #pragma unroll
 #endif
   for (int i = 0; i < kViews; ++i) sum_w += weights[i];
+  // The prior of this pixel: its seed (every pass) or, in planar passes, its planar prior.
   const Plane* prior = nullptr;
-  if (pass.planar && f.priors != nullptr && f.priors[idx].depth > 0.f) prior = &f.priors[idx];
+  const bool seeded = pass.seed_sigma > 0.f && f.seeds != nullptr && f.seeds[idx].depth > 0.f;
+  if (seeded) {
+    prior = &f.seeds[idx];
+  } else if (pass.planar && f.priors != nullptr && f.priors[idx].depth > 0.f) {
+    prior = &f.priors[idx];
+  }
 
   // The current hypothesis, re-scored with this pass's view weights.
   Plane best = f.planes[idx];
   float best_costs[kViews];
   ViewCosts<kViews>(f, ref, x, y, best, best_costs);
   float best_photo = Aggregate<kViews>(f, best_costs, weights, sum_w);
-  float best_score = Score<kViews>(f, pass, x, y, best, best_photo, weights, sum_w, prior);
+  float best_score = Score<kViews>(f, pass, x, y, best, best_photo, weights, sum_w, prior, seeded);
 
   for (int j = 0; j < kNumCandidates; ++j) {
     if (cand[j] < 0) continue;
     const float photo = Aggregate<kViews>(f, costs[j], weights, sum_w);
-    const float score = Score<kViews>(f, pass, x, y, hyp[j], photo, weights, sum_w, prior);
+    const float score = Score<kViews>(f, pass, x, y, hyp[j], photo, weights, sum_w, prior, seeded);
     if (score < best_score) {
       best_score = score;
       best_photo = photo;
@@ -558,16 +574,18 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
     }
   }
 
-  // Refinement: random, perturbed and mixed hypotheses around the best one. With a planar prior the
-  // "random" hypothesis is drawn around the prior (depth within 3 sigma_d, normal within sigma_a), as in ACMP.
+  // Refinement: random, perturbed and mixed hypotheses around the best one. With a prior the "random"
+  // hypothesis is drawn around it (depth within 3 sigma, normal within sigma_a), as ACMP does for its planar
+  // prior.
   const Vec3f ray = hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y));
   const Vec3f n_now = NormalOf(best);
   const float d_now = best.depth > 0.f ? best.depth : RandomDepth(f, rng);
   float d_rand;
   Vec3f n_rand;
   if (prior != nullptr) {
-    d_rand = fminf(f.max_depth, fmaxf(f.min_depth, prior->depth + 3.f * pass.sigma_depth *
-                                                                     (2.f * rng.Uniform() - 1.f)));
+    const float spread = seeded ? pass.seed_sigma * prior->depth : pass.sigma_depth;
+    d_rand = fminf(f.max_depth,
+                   fmaxf(f.min_depth, prior->depth + 3.f * spread * (2.f * rng.Uniform() - 1.f)));
     n_rand = PerturbNormal(NormalOf(*prior), ray, pass.sigma_angle, rng);
   } else {
     d_rand = RandomDepth(f, rng);
@@ -583,7 +601,7 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
     float c[kViews];
     ViewCosts<kViews>(f, ref, x, y, refine[j], c);
     const float photo = Aggregate<kViews>(f, c, weights, sum_w);
-    const float score = Score<kViews>(f, pass, x, y, refine[j], photo, weights, sum_w, prior);
+    const float score = Score<kViews>(f, pass, x, y, refine[j], photo, weights, sum_w, prior, seeded);
     if (score < best_score) {
       best_score = score;
       best_photo = photo;
@@ -649,13 +667,14 @@ UMVS_HD Plane PerturbedSeed(const FrameView& f, int x, int y, uint32_t step, Vec
   return MakePlane(hd::Dot(p, ray) < 0.f ? p : n, d);
 }
 
-// ACMP: a pixel whose hypothesis is still unreliable (cost >= threshold) restarts from its prior plane.
-UMVS_HD bool AdoptPrior(const FrameView& f, int x, int y, float threshold) {
+// ACMP: a pixel whose hypothesis is still unreliable (cost >= threshold) restarts from its prior plane
+// (`priors`: the planar priors or the seeds).
+UMVS_HD bool AdoptPrior(const FrameView& f, const Plane* priors, int x, int y, float threshold) {
   const int idx = y * f.K0.width + x;
-  if (f.priors == nullptr || !(f.priors[idx].depth > 0.f)) return false;
+  if (priors == nullptr || !(priors[idx].depth > 0.f)) return false;
   if (f.ref_mask != nullptr && f.ref_mask[idx] == 0) return false;
   if (f.costs[idx] < threshold) return false;
-  f.planes[idx] = f.priors[idx];
+  f.planes[idx] = priors[idx];
   return true;
 }
 

@@ -68,6 +68,10 @@ struct PatchMatchOptions {
   // --- Seeds ------------------------------------------------------------------------------------------
   float seed_depth_noise = 0.02f;       // relative Gaussian perturbation of seeded depths, >= 0
   float seed_normal_noise_deg = 3.f;    // degrees, Gaussian perturbation of seeded normals, >= 0
+  // The seed prior: seeded pixels keep a soft prior on their seed's depth at every level and in every pass
+  // (ACMP's prior form, width seed_prior_sigma * seed depth); seeds are also re-injected at every level
+  // where the hypothesis is unreliable. 0 = seeds only initialize the coarsest level (the paper). >= 0.
+  float seed_prior_sigma = 0.05f;
 
   // --- Execution ----------------------------------------------------------------------------------------
   uint64_t random_seed = 0;        // key of the counter-based random numbers: same seed, same result
@@ -114,6 +118,7 @@ void VisitFields(PatchMatchOptions& o, Visitor& v) {
   v("detail_margin", o.detail_margin);
   v("seed_depth_noise", o.seed_depth_noise);
   v("seed_normal_noise_deg", o.seed_normal_noise_deg);
+  v("seed_prior_sigma", o.seed_prior_sigma);
   v("random_seed", o.random_seed);
   v("num_threads", o.num_threads);
   v("gpu_streams", o.gpu_streams);
