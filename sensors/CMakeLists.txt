@@ -3,7 +3,6 @@
 # scan split) and mvs (the study runs PatchMatch); OpenCV does the corner tracking and the stereo matching.
 urbanmvs_add_library(sensors
   SOURCES
-    src/atomic_text.cc
     src/densify.cc
     src/keypoint_provider.cc
     src/keypoint_projection.cc

@@ -2,7 +2,6 @@
 # reports. Sits on core and io; nothing below the CLI and the benchmarks depends on it.
 urbanmvs_add_library(eval
   SOURCES
-    src/atomic_write.cc
     src/consistency_filter.cc
     src/depth_colormap.cc
     src/depth_metrics.cc

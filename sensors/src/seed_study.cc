@@ -5,7 +5,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "atomic_text.h"
+#include "urbanmvs/io/file_io.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
@@ -259,11 +259,11 @@ std::string SeedStudyCsv(const std::vector<SeedStudyRun>& runs) {
 }
 
 void WriteSeedStudyCsv(const std::string& path, const std::vector<SeedStudyRun>& runs) {
-  internal::WriteTextAtomically(path, SeedStudyCsv(runs));
+  io::WriteFileAtomically(path, SeedStudyCsv(runs));
 }
 
 void WriteSeedStudyConfig(const std::string& path, const std::string& yaml) {
-  internal::WriteTextAtomically(path, yaml);
+  io::WriteFileAtomically(path, yaml);
 }
 
 }  // namespace urbanmvs::sensors

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <vector>
 
-#include "atomic_write.h"
+#include "urbanmvs/io/file_io.h"
 #include "json.h"
 
 namespace urbanmvs::eval {
@@ -79,7 +79,7 @@ std::string MetricsToJson(const MetricsAccumulator& metrics, const EvalReportInf
 
 void WriteMetricsJson(const std::string& path, const MetricsAccumulator& metrics,
                       const EvalReportInfo& info) {
-  internal::WriteFileAtomically(path, MetricsToJson(metrics, info));
+  io::WriteFileAtomically(path, MetricsToJson(metrics, info));
 }
 
 std::string FormatMetricsTable(const MetricsAccumulator& metrics) {

@@ -1,5 +1,7 @@
 #include "file_util.h"
 
+#include "urbanmvs/io/file_io.h"
+
 #include <unistd.h>
 
 #include <atomic>
@@ -77,6 +79,20 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
   file.Write(bytes);
   file.Commit();
 }
+
+}  // namespace urbanmvs::io::internal
+
+namespace urbanmvs::io {
+
+void WriteFileAtomically(const std::string& path, const std::string& bytes) {
+  internal::WriteFileAtomically(path, bytes);
+}
+
+}  // namespace urbanmvs::io
+
+namespace urbanmvs::io::internal {
+
+namespace fs = std::filesystem;
 
 void CreateDirectories(const std::string& dir) {
   std::error_code ec;
