@@ -41,8 +41,15 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   static std::atomic<int> counter{0};
   temp_path_ = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (file_ == nullptr)
-    throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+  if (file_ == nullptr) {
+    const int error = errno;
+    const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      throw InputError(path, "cannot write: folder " + dir.string() + " does not exist");
+    }
+    throw InputError(path, std::string("cannot write: ") + std::strerror(error));
+  }
 }
 
 AtomicFile::~AtomicFile() {
