@@ -37,10 +37,21 @@ UMVS_HD void InitializePixel(const LevelView& v, int i) {
   v.xbar[i] = v.x[i];
 }
 
-UMVS_HD float Intensity(const LevelView& v, int x, int y) {
+// Grey level (0-255) at (x, y), clamped to the image.
+UMVS_HD int Intensity(const LevelView& v, int x, int y) {
   x = x < 0 ? 0 : (x >= v.p.width ? v.p.width - 1 : x);
   y = y < 0 ? 0 : (y >= v.p.height ? v.p.height - 1 : y);
-  return v.image[static_cast<long long>(y) * v.image_pitch + x] * (1.f / 255.f);
+  return v.image[static_cast<long long>(y) * v.image_pitch + x];
+}
+
+// a * b rounded once, never fused into an FMA: the graph (which edges a pixel keeps) must come out
+// the same on the CPU and on the GPU, where nvcc contracts multiply-adds by default.
+UMVS_HD float MulRn(float a, float b) {
+#if defined(__CUDA_ARCH__)
+  return __fmul_rn(a, b);
+#else
+  return a * b;
+#endif
 }
 
 // The out-edges of node i: among the window's nodes, the max_degree of largest log-weight
@@ -56,6 +67,7 @@ UMVS_HD void BuildEdges(const LevelView& v, int i) {
   }
   const int u0 = i % w, v0 = i / w;
   const int R = v.p.window_radius, P = v.p.patch_radius, D = v.p.max_degree;
+  const float per_level2 = v.p.inv_two_sigma_intensity2 / 65025.f;  // per squared grey level
   float top_log[kMaxDegree];
   int top_bit[kMaxDegree];
   int count = 0;
@@ -66,15 +78,17 @@ UMVS_HD void BuildEdges(const LevelView& v, int i) {
       const int uj = u0 + dx;
       if ((dx == 0 && dy == 0) || uj < 0 || uj >= w) continue;
       if (!IsNode(v, vj * w + uj)) continue;
-      float ssd = 0.f;
+      // The SSD in grey levels, exact in integers (<= 49 * 255^2), then scaled to [0, 1]
+      // intensities.
+      int ssd = 0;
       for (int ty = -P; ty <= P; ++ty) {
         for (int tx = -P; tx <= P; ++tx) {
-          const float diff = Intensity(v, u0 + tx, v0 + ty) - Intensity(v, uj + tx, vj + ty);
+          const int diff = Intensity(v, u0 + tx, v0 + ty) - Intensity(v, uj + tx, vj + ty);
           ssd += diff * diff;
         }
       }
-      const float lw = -ssd * v.p.inv_two_sigma_intensity2 -
-                       static_cast<float>(dx * dx + dy * dy) * v.p.inv_two_sigma_spatial2;
+      const float lw = -MulRn(static_cast<float>(ssd), per_level2) -
+                       MulRn(static_cast<float>(dx * dx + dy * dy), v.p.inv_two_sigma_spatial2);
       // Insert into the list sorted by decreasing log-weight (stable: earlier offsets win ties).
       int pos = count < D ? count : D;
       if (pos == D && !(lw > top_log[D - 1])) continue;
