@@ -83,8 +83,7 @@ refine:
   num_iterations: 60         # primal-dual iterations per level
   step_first: 1.0            # primal step multiplier at the first iteration (geometric decay) ...
   step_last: 0.002           # ... and at the last
-  gradient_step_scale: 0.01  # step scale of the plane gradient: the larger of this times the inverse depth
-  gradient_fit_scale: 4.0    # ... and this times the gradient of a local plane fit to the start
+  gradient_step_scale: 0.01  # step scale of the plane gradient relative to the inverse depth
   num_threads: 0             # CPU threads; 0 = all cores
   report_energy: false       # evaluate the energy before and after (costs a pass)
 
