@@ -1,0 +1,181 @@
+// LiDAR-to-camera extrinsic from the data of a drive: refinement and a quick check.
+//
+// A LiDAR point of the scan recorded with frame s lands, through the extrinsic T_camera_lidar and
+// the known camera poses, at one world point; the images of the frames around s see that point at
+// its projections. With the right extrinsic the point lies on the surface every camera sees, so
+// the images agree there; with a wrong one it floats off the surface and each camera sees another
+// spot behind it (parallax), so the images disagree. RefineLidarCamera minimises that photometric
+// disagreement over the 6 degrees of freedom of T_camera_lidar with Ceres:
+//  - points are picked where the image of frame s has texture (a flat patch constrains nothing),
+//    one per grid cell drawn at random so that they cover the image and do not sit on the
+//    gradient maxima of the current extrinsic (which would bias the solution towards it), within
+//    a depth range (far points have too little parallax), on a surface that the scan shows flat;
+//  - a point hidden in a frame (behind a nearer point of the scan, seen from that camera) is not
+//    compared there, nor one the camera of frame s cannot see (the LiDAR sits higher);
+//  - residual: a 3 x 3 patch around the point, on the surface's plane fitted to the scan (so that
+//    a slanted road patch is warped as it should be), sampled in images s and j with the mean of
+//    each removed (an exposure offset does not count), and subtracted; images sampled by
+//    ceres::BiCubicInterpolator on a Gaussian pyramid (coarse to fine, points re-picked and
+//    visibility recomputed at each level); robust (Huber) loss against outliers (moving objects,
+//    reflections, misjudged occlusion);
+//  - T_camera_lidar is a quaternion + translation on ceres::ProductManifold<QuaternionManifold,
+//    EuclideanManifold<3>>; its uncertainty comes from ceres::Covariance at the solution.
+// What can be observed depends on the scene: a point moved along the surface it lies on stays
+// consistent, so on a straight road lined with walls a translation along the road is weakly
+// constrained (only surfaces facing the car see it); RefinementResult::sigma says how weakly.
+//
+// Axes are those of the camera (x right, y down, z forward): the rotation change is the rotation
+// vector of R_new R_old^T, the translation change is t_new - t_old (where the LiDAR's origin sits
+// in camera coordinates).
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "urbanmvs/core/pose.h"
+#include "urbanmvs/core/sequence.h"
+
+namespace urbanmvs::calib {
+
+struct LidarCameraOptions {
+  // ---- Which data -----------------------------------------------------------------------------
+  // Scans used: every scan_step-th scan of the sequence (>= 1), at most max_scans of them spread
+  // evenly over it (>= 1). Every frame within neighbor_frames of a used scan needs its image.
+  int scan_step = 1;
+  int max_scans = 12;
+  // Frames before and after a scan's own frame into which its points are projected, >= 1.
+  int neighbor_frames = 2;
+
+  // ---- Points ---------------------------------------------------------------------------------
+  int points_per_scan = 1500;  // points kept per scan, >= 1
+  // Pixels (finest level): at most one point per grid cell of this size, drawn at random among the
+  // textured ones, >= 1.
+  int grid_cell = 8;
+  double min_depth = 3.0;   // metres, depth in the scan's own camera, > 0
+  double max_depth = 35.0;  // metres, > min_depth
+  // Grey levels per pixel: least texture at a point's projection in its own frame, >= 0; the
+  // texture is the root of the squared image gradient averaged over a Gaussian window of
+  // texture_window pixels (full resolution, > 0), wider than the points move between iterations.
+  double min_gradient = 6.0;
+  double texture_window = 4.0;
+  // Pixels from the image border within which projections do not count (finest level), >= 0.
+  int border = 4;
+  // The surface around a point is the plane fitted to the scan's points that project within
+  // normal_radius pixels (finest level, >= 1) and lie within normal_distance times its depth
+  // (> 0); points whose neighbours are too few, on one ring only or not flat are dropped (edges,
+  // foliage), and so are planes seen at a cosine below min_view_cosine (in [0, 1)) from the camera.
+  int normal_radius = 6;
+  double normal_distance = 0.15;
+  double min_view_cosine = 0.05;
+
+  // ---- Occlusion ------------------------------------------------------------------------------
+  // A point is hidden in a frame if another point of its scan projects within occlusion_radius
+  // pixels (finest level, >= 0) and is nearer by more than occlusion_tolerance of its depth
+  // (in (0, 1)): the LiDAR rings on the road are a few pixels apart and their depth grows fast,
+  // so the tolerance must exceed that growth.
+  int occlusion_radius = 3;
+  double occlusion_tolerance = 0.2;
+
+  // ---- Images ---------------------------------------------------------------------------------
+  // The images are used at the resolution halved image_level times (0 = full), in [0, 4]. Pixel
+  // sizes of the options are given at full resolution and scaled.
+  int image_level = 0;
+  // Scales solved coarse to fine, in [1, 6]: scale l blurs the images by blur_sigma * 2^l pixels
+  // (finest: blur_sigma, in [0, 5]) and spaces the patch by patch_spacing * 2^l. Blur widens the
+  // basin of the photometric cost without shrinking the images: what the extrinsic changes is the
+  // parallax between frames, a pixel or two, which a downsampled pyramid would wash out.
+  int num_scales = 3;
+  double blur_sigma = 0.5;
+
+  // Pixels of the level solved: grid step of the 3 x 3 patch compared around each point, (0, 8].
+  double patch_spacing = 1.5;
+
+  // ---- Solver ---------------------------------------------------------------------------------
+  // Grey levels: Huber scale on the norm of a patch's residual (9 differences of zero-mean
+  // samples), > 0; pairs beyond it count linearly (moving objects, misjudged occlusion).
+  double loss_scale = 30.0;
+  int max_iterations = 50;  // Levenberg-Marquardt iterations per pyramid level, >= 1
+  int num_threads = 0;      // <= 0: DefaultNumThreads()
+
+  bool Check(std::string* error) const;
+};
+
+// The config's `calib:` section mirrors LidarCameraOptions key for key (see io/config.h).
+template <class V>
+void VisitFields(LidarCameraOptions& o, V& v) {
+  v("scan_step", o.scan_step);
+  v("max_scans", o.max_scans);
+  v("neighbor_frames", o.neighbor_frames);
+  v("points_per_scan", o.points_per_scan);
+  v("grid_cell", o.grid_cell);
+  v("min_depth", o.min_depth);
+  v("max_depth", o.max_depth);
+  v("min_gradient", o.min_gradient);
+  v("texture_window", o.texture_window);
+  v("border", o.border);
+  v("normal_radius", o.normal_radius);
+  v("normal_distance", o.normal_distance);
+  v("min_view_cosine", o.min_view_cosine);
+  v("occlusion_radius", o.occlusion_radius);
+  v("occlusion_tolerance", o.occlusion_tolerance);
+  v("image_level", o.image_level);
+  v("num_scales", o.num_scales);
+  v("blur_sigma", o.blur_sigma);
+  v("patch_spacing", o.patch_spacing);
+  v("loss_scale", o.loss_scale);
+  v("max_iterations", o.max_iterations);
+  v("num_threads", o.num_threads);
+}
+
+// How well the images agree at the projections of the LiDAR points, for one extrinsic: the points
+// are picked (gradient, occlusion) for that extrinsic at the finest level, as the refinement does.
+struct ConsistencyScore {
+  // Mean over every (point, frame) pair of the zero-mean normalised cross-correlation of the 3 x 3
+  // patches around the point's projections in its own frame and in the other frame: 1 = they
+  // agree; a wrong extrinsic samples unrelated texture and lowers it. Insensitive to a change of
+  // exposure between frames.
+  double correlation = 0;
+  double mean_abs_difference = 0;  // grey levels, mean |I_j - I_s| at the points' projections
+  int num_points = 0;
+  int num_pairs = 0;
+};
+
+struct RefinementResult {
+  Pose initial_T_camera_lidar = Pose::Identity();
+  Pose T_camera_lidar = Pose::Identity();  // refined
+  // The change, camera axes: rotation vector of R_new R_initial^T (radians) and t_new - t_initial
+  // (metres).
+  Eigen::Vector3d rotation_change = Eigen::Vector3d::Zero();
+  Eigen::Vector3d translation_change = Eigen::Vector3d::Zero();
+  // Covariance of [rotation (radians, a small rotation applied on the camera side), translation
+  // (metres)] at the solution, from ceres::Covariance scaled by the residuals' variance. It treats
+  // the residuals as independent, so it is a lower bound on the real uncertainty.
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> sigma = Eigen::Matrix<double, 6, 1>::Zero();  // sqrt(diagonal)
+  bool covariance_valid = false;  // false if ceres::Covariance found the problem rank deficient
+  ConsistencyScore before;        // at initial_T_camera_lidar
+  ConsistencyScore after;         // at T_camera_lidar
+  int num_scans = 0;
+  int num_points = 0;     // points of the finest level's problem
+  int num_residuals = 0;  // (point, frame) pairs of the finest level's problem
+  int iterations = 0;     // over all levels
+  double seconds = 0;     // wall time of the whole refinement
+};
+
+// Refines T_camera_lidar (LiDAR -> the frames' camera) from `initial`. The sequence needs poses,
+// images and one scan per frame. Throws std::invalid_argument for bad options and InputError
+// (naming seq.source) for a sequence without scans or images, or with too few usable points.
+RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
+                                   const LidarCameraOptions& options = {});
+
+// The consistency of the images for T_camera_lidar (the same points and measure as the
+// refinement's before/after scores). Same requirements and errors as RefineLidarCamera.
+ConsistencyScore ScoreLidarCamera(const Sequence& seq, const Pose& T_camera_lidar,
+                                  const LidarCameraOptions& options = {});
+
+// Rotation vector of R_a R_b^T (radians) and t_a - t_b, camera axes: the per-axis difference of two
+// extrinsics as RefinementResult reports changes.
+Eigen::Matrix<double, 6, 1> ExtrinsicDifference(const Pose& a, const Pose& b);
+
+}  // namespace urbanmvs::calib

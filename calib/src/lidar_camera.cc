@@ -1,0 +1,292 @@
+#include "urbanmvs/calib/lidar_camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+
+#include <ceres/ceres.h>
+#include <ceres/product_manifold.h>
+
+#include "frame_images.h"
+#include "photometric_cost.h"
+#include "point_selection.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/core/options.h"
+#include "urbanmvs/core/parallel.h"
+#include "urbanmvs/core/timer.h"
+
+namespace urbanmvs::calib {
+
+namespace {
+
+using internal::FrameImages;
+using internal::PointTrack;
+
+// Fewer points than this cannot pin down 6 degrees of freedom against outliers.
+constexpr int kMinPoints = 30;
+// The coarsest level must keep this many pixels along each side.
+constexpr int kMinLevelSize = 16;
+
+using PoseManifold = ceres::ProductManifold<ceres::QuaternionManifold, ceres::EuclideanManifold<3>>;
+
+// [qw, qx, qy, qz, tx, ty, tz], the layout of the cost's parameter block.
+void ToParameters(const Pose& pose, double* x) {
+  const Eigen::Quaterniond q(pose.linear());
+  x[0] = q.w();
+  x[1] = q.x();
+  x[2] = q.y();
+  x[3] = q.z();
+  for (int i = 0; i < 3; ++i) x[4 + i] = pose.translation()(i);
+}
+
+Pose FromParameters(const double* x) {
+  Pose pose = Pose::Identity();
+  pose.linear() = Eigen::Quaterniond(x[0], x[1], x[2], x[3]).normalized().toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(x[4], x[5], x[6]);
+  return pose;
+}
+
+Pose RelativePose(const Sequence& seq, int j, int s) {
+  return seq.frames[j].T_world_camera.inverse() * seq.frames[s].T_world_camera;
+}
+
+void CheckInputs(const Sequence& seq, const LidarCameraOptions& options) {
+  std::string error;
+  if (!options.Check(&error)) throw std::invalid_argument("LidarCameraOptions: " + error);
+  if (seq.frames.size() < 2) {
+    throw InputError(seq.source, StrCat("the LiDAR calibration needs at least 2 frames (has ",
+                                        seq.frames.size(), ")"));
+  }
+  if (seq.scans.size() != seq.frames.size()) {
+    throw InputError(seq.source, StrCat("the LiDAR calibration needs one scan per frame (",
+                                        seq.scans.size(), " scans for ", seq.frames.size(),
+                                        " frames): read the dataset with its scans"));
+  }
+  const PinholeCamera& c = seq.frames[0].camera;
+  const int shrink = 1 << options.image_level;
+  if (c.width / shrink < kMinLevelSize || c.height / shrink < kMinLevelSize) {
+    throw std::invalid_argument(StrCat("LidarCameraOptions: image_level: ", options.image_level,
+                                       " halvings shrink the ", c.width, "x", c.height,
+                                       " images below ", kMinLevelSize, " pixels"));
+  }
+}
+
+// The scans used and the pyramids of every frame they are compared in.
+struct Workspace {
+  std::vector<int> scans;
+  std::vector<FrameImages> images;
+};
+
+Workspace Prepare(const Sequence& seq, const LidarCameraOptions& options) {
+  CheckInputs(seq, options);
+  Workspace w;
+  w.scans = internal::ChooseScans(seq, options);
+  if (w.scans.empty()) throw InputError(seq.source, "no scan with points to calibrate against");
+  std::vector<bool> needed(seq.frames.size(), false);
+  for (int s : w.scans) {
+    needed[s] = true;
+    for (int j : internal::NeighbourFrames(seq, s, options)) needed[j] = true;
+  }
+  w.images = internal::BuildFrameImages(seq, needed, options);
+  return w;
+}
+
+std::vector<PointTrack> PickPoints(const Sequence& seq, const Workspace& w, const Pose& T,
+                                   const LidarCameraOptions& options) {
+  std::vector<PointTrack> tracks = internal::SelectPoints(seq, w.scans, w.images, T, options);
+  if (static_cast<int>(tracks.size()) < kMinPoints) {
+    throw InputError(seq.source,
+                     StrCat("only ", tracks.size(), " LiDAR points are usable (textured, within ",
+                            options.min_depth, "-", options.max_depth,
+                            " m, seen by two frames); at least ", kMinPoints, " are needed"));
+  }
+  return tracks;
+}
+
+// Zero-mean normalised cross-correlation of two patches (0 if either is perfectly flat).
+double Zncc(const double* a, const double* b) {
+  const int n = internal::kPatchSize;
+  double ma = 0, mb = 0;
+  for (int k = 0; k < n; ++k) {
+    ma += a[k] / n;
+    mb += b[k] / n;
+  }
+  double saa = 0, sbb = 0, sab = 0;
+  for (int k = 0; k < n; ++k) {
+    saa += (a[k] - ma) * (a[k] - ma);
+    sbb += (b[k] - mb) * (b[k] - mb);
+    sab += (a[k] - ma) * (b[k] - mb);
+  }
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0.0;
+}
+
+// The cost of `track` in frame j at `level`, its reference pixel where T puts the point.
+internal::PhotometricPatchCost* MakeCost(const Sequence& seq, const Workspace& w,
+                                         const PointTrack& track, int j, const Pose& T, int level,
+                                         double spacing) {
+  const internal::ImageLevel& ref = w.images[track.scan].levels[level];
+  const Eigen::Vector2d pixel = ref.camera.Project(T * track.point_lidar);
+  return new internal::PhotometricPatchCost(track.point_lidar, track.normal_lidar, pixel,
+                                            RelativePose(seq, j, track.scan), ref,
+                                            w.images[j].levels[level], spacing);
+}
+
+ConsistencyScore Score(const Sequence& seq, const Workspace& w, const Pose& T,
+                       const LidarCameraOptions& options) {
+  const std::vector<PointTrack> tracks = PickPoints(seq, w, T, options);
+  const int level = 0;  // the finest scale
+  double x[7];
+  ToParameters(T, x);
+  double sum_zncc = 0, sum_difference = 0;
+  int n = 0;
+  for (const PointTrack& track : tracks) {
+    for (int j : track.frames) {
+      const std::unique_ptr<internal::PhotometricPatchCost> cost(
+          MakeCost(seq, w, track, j, T, level, options.patch_spacing));
+      double b[internal::kPatchSize];
+      if (!cost->Sample(x, b)) continue;
+      const double* a = cost->ref_samples();
+      sum_zncc += Zncc(a, b);
+      double mean_b = 0;
+      for (double v : b) mean_b += v / internal::kPatchSize;
+      for (int k = 0; k < internal::kPatchSize; ++k) {
+        sum_difference += std::abs(b[k] - mean_b - a[k]) / internal::kPatchSize;
+      }
+      ++n;
+    }
+  }
+  ConsistencyScore score;
+  score.num_points = static_cast<int>(tracks.size());
+  score.num_pairs = n;
+  score.correlation = n > 0 ? sum_zncc / n : 0;
+  score.mean_abs_difference = n > 0 ? sum_difference / n : 0;
+  return score;
+}
+
+}  // namespace
+
+bool LidarCameraOptions::Check(std::string* error) const {
+  URBANMVS_CHECK_OPTION_GE(scan_step, 1);
+  URBANMVS_CHECK_OPTION_GE(max_scans, 1);
+  URBANMVS_CHECK_OPTION_GE(neighbor_frames, 1);
+  URBANMVS_CHECK_OPTION_GE(points_per_scan, 1);
+  URBANMVS_CHECK_OPTION_GE(grid_cell, 1);
+  URBANMVS_CHECK_OPTION_GT(min_depth, internal::kMinProjectionDepth);
+  URBANMVS_CHECK_OPTION(max_depth > min_depth, max_depth, "must be > min_depth");
+  URBANMVS_CHECK_OPTION_GE(min_gradient, 0.0);
+  URBANMVS_CHECK_OPTION_GT(texture_window, 0.0);
+  URBANMVS_CHECK_OPTION_GE(border, 0);
+  URBANMVS_CHECK_OPTION_GE(normal_radius, 1);
+  URBANMVS_CHECK_OPTION_GT(normal_distance, 0.0);
+  URBANMVS_CHECK_OPTION(min_view_cosine >= 0 && min_view_cosine < 1, min_view_cosine,
+                        "must be in [0, 1)");
+  URBANMVS_CHECK_OPTION_GE(occlusion_radius, 0);
+  URBANMVS_CHECK_OPTION(occlusion_tolerance > 0 && occlusion_tolerance < 1, occlusion_tolerance,
+                        "must be in (0, 1)");
+  URBANMVS_CHECK_OPTION(num_scales >= 1 && num_scales <= 6, num_scales, "must be in [1, 6]");
+  URBANMVS_CHECK_OPTION(image_level >= 0 && image_level <= 4, image_level, "must be in [0, 4]");
+  URBANMVS_CHECK_OPTION(blur_sigma >= 0 && blur_sigma <= 5, blur_sigma, "must be in [0, 5]");
+  URBANMVS_CHECK_OPTION(patch_spacing > 0 && patch_spacing <= 8, patch_spacing,
+                        "must be in (0, 8]");
+  URBANMVS_CHECK_OPTION_GT(loss_scale, 0.0);
+  URBANMVS_CHECK_OPTION_GE(max_iterations, 1);
+  return true;
+}
+
+Eigen::Matrix<double, 6, 1> ExtrinsicDifference(const Pose& a, const Pose& b) {
+  const Eigen::AngleAxisd rotation(a.linear() * b.linear().transpose());
+  Eigen::Matrix<double, 6, 1> d;
+  d.head<3>() = rotation.angle() * rotation.axis();
+  d.tail<3>() = a.translation() - b.translation();
+  return d;
+}
+
+ConsistencyScore ScoreLidarCamera(const Sequence& seq, const Pose& T_camera_lidar,
+                                  const LidarCameraOptions& options) {
+  const Workspace w = Prepare(seq, options);
+  return Score(seq, w, T_camera_lidar, options);
+}
+
+RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
+                                   const LidarCameraOptions& options) {
+  const Timer timer;
+  const Workspace w = Prepare(seq, options);
+  const int threads = options.num_threads > 0 ? options.num_threads : DefaultNumThreads();
+  RefinementResult result;
+  result.initial_T_camera_lidar = initial;
+  result.num_scans = static_cast<int>(w.scans.size());
+  result.before = Score(seq, w, initial, options);
+
+  double x[7];
+  ToParameters(initial, x);
+  ceres::HuberLoss loss(options.loss_scale);
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  std::unique_ptr<ceres::Problem> problem;
+  for (int level = options.num_scales - 1; level >= 0; --level) {
+    // Points and visibility follow the current estimate.
+    const std::vector<PointTrack> tracks = PickPoints(seq, w, FromParameters(x), options);
+    problem = std::make_unique<ceres::Problem>(problem_options);
+    problem->AddParameterBlock(x, 7, new PoseManifold);
+    int residuals = 0;
+    const Pose T = FromParameters(x);
+    const double spacing = options.patch_spacing * std::ldexp(1.0, level);
+    for (const PointTrack& track : tracks) {
+      for (int j : track.frames) {
+        auto* cost =
+            new ceres::AutoDiffCostFunction<internal::PhotometricPatchCost, internal::kPatchSize,
+                                            7>(MakeCost(seq, w, track, j, T, level, spacing));
+        problem->AddResidualBlock(cost, &loss, x);
+        ++residuals;
+      }
+    }
+    ceres::Solver::Options solver;
+    solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+    solver.max_num_iterations = options.max_iterations;
+    solver.num_threads = threads;
+    solver.function_tolerance = 1e-8;
+    solver.parameter_tolerance = 1e-10;
+    solver.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver, problem.get(), &summary);
+    result.iterations += static_cast<int>(summary.iterations.size());
+    result.num_points = static_cast<int>(tracks.size());
+    result.num_residuals = residuals;
+    LogDebug(StrCat("calib: level ", level, ": ", tracks.size(), " points, ", residuals,
+                    " residuals, cost ", summary.initial_cost, " -> ", summary.final_cost, " in ",
+                    summary.iterations.size(), " iterations"));
+  }
+  result.T_camera_lidar = FromParameters(x);
+  const Eigen::Matrix<double, 6, 1> change =
+      ExtrinsicDifference(result.T_camera_lidar, result.initial_T_camera_lidar);
+  result.rotation_change = change.head<3>();
+  result.translation_change = change.tail<3>();
+
+  // Uncertainty at the finest level, in the manifold's tangent space: the quaternion's tangent is
+  // half the rotation vector (q = [cos |d|, sin |d| d / |d|] * q0), hence the factor 2.
+  ceres::Covariance::Options covariance_options;
+  covariance_options.algorithm_type = ceres::DENSE_SVD;
+  covariance_options.num_threads = threads;
+  ceres::Covariance covariance(covariance_options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{x, x}};
+  if (covariance.Compute(blocks, problem.get())) {
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> tangent;
+    covariance.GetCovarianceMatrixInTangentSpace({x}, tangent.data());
+    double cost = 0;
+    problem->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+    const double variance = 2 * cost / std::max(1, result.num_residuals - 6);
+    Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Identity();
+    J.topLeftCorner<3, 3>() *= 2;
+    result.covariance = variance * J * tangent * J.transpose();
+    result.sigma = result.covariance.diagonal().cwiseMax(0).cwiseSqrt();
+    result.covariance_valid = true;
+  }
+  result.after = Score(seq, w, result.T_camera_lidar, options);
+  result.seconds = timer.Seconds();
+  return result;
+}
+
+}  // namespace urbanmvs::calib
