@@ -1,12 +1,16 @@
-// Shared by the calib tests: random extrinsic perturbations and per-axis error reports.
+// Shared by the calib tests: random extrinsic perturbations and per-axis error tables.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
+#include "urbanmvs/calib/lidar_camera.h"
 #include "urbanmvs/core/pose.h"
 
 namespace urbanmvs::calib::testing {
@@ -25,6 +29,36 @@ inline Pose Perturb(const Pose& pose, double angle, double distance, std::mt1993
   out.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix() * pose.linear();
   out.translation() = pose.translation() + distance * direction;
   return out;
+}
+
+// One row of the per-axis table: the error after refinement (rotation x, y, z in degrees,
+// translation x, y, z in centimetres, camera axes), its sigma, the scores and the effort.
+inline void PrintTrial(int trial, const Eigen::Matrix<double, 6, 1>& e, const RefinementResult& r) {
+  if (trial == 0) {
+    std::printf(
+        "%5s | %7s %7s %7s deg | %6s %6s %6s cm | %6s %6s %6s deg | %5s %5s %5s cm | %5s "
+        "%5s | %5s %4s %5s\n",
+        "trial", "rx", "ry", "rz", "tx", "ty", "tz", "sd_rx", "sd_ry", "sd_rz", "sd_tx", "sd_ty",
+        "sd_tz", "corr0", "corr1", "pts", "it", "s");
+  }
+  std::printf(
+      "%5d | %7.4f %7.4f %7.4f     | %6.2f %6.2f %6.2f    | %6.4f %6.4f %6.4f     | %5.2f "
+      "%5.2f %5.2f    | %5.3f %5.3f | %5d %4d %5.1f\n",
+      trial, e(0) / kDegree, e(1) / kDegree, e(2) / kDegree, e(3) * 100, e(4) * 100, e(5) * 100,
+      r.sigma(0) / kDegree, r.sigma(1) / kDegree, r.sigma(2) / kDegree, r.sigma(3) * 100,
+      r.sigma(4) * 100, r.sigma(5) * 100, r.before.correlation, r.after.correlation, r.num_points,
+      r.iterations, r.seconds);
+  std::fflush(stdout);
+}
+
+// Prints and returns the largest |error| per axis over the trials.
+inline Eigen::Matrix<double, 6, 1> PrintWorst(const std::vector<Eigen::Matrix<double, 6, 1>>& e) {
+  Eigen::Matrix<double, 6, 1> worst = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const auto& x : e) worst = worst.cwiseMax(x.cwiseAbs());
+  std::printf("worst | %7.4f %7.4f %7.4f deg | %6.2f %6.2f %6.2f cm\n", worst(0) / kDegree,
+              worst(1) / kDegree, worst(2) / kDegree, worst(3) * 100, worst(4) * 100,
+              worst(5) * 100);
+  return worst;
 }
 
 }  // namespace urbanmvs::calib::testing
