@@ -119,3 +119,29 @@ export:
   normals: true
   colors: true
   prefix: ""                 # prepended to the tile file names
+
+# calib::LidarCameraOptions (calib/include/urbanmvs/calib/lidar_camera.h): `urbanmvs calib refine-lidar`
+# and `urbanmvs calib check`, the photometric LiDAR-camera extrinsic.
+calib:
+  scan_step: 1               # every scan_step-th scan, >= 1
+  max_scans: 12              # at most this many scans, spread over the sequence
+  neighbor_frames: 2         # frames before and after a scan's frame compared with it
+  points_per_scan: 1500
+  grid_cell: 8               # pixels (full resolution): at most one point per cell
+  min_depth: 3.0             # metres
+  max_depth: 35.0            # metres; far points have too little parallax
+  min_gradient: 6.0          # grey levels per pixel: least texture at a point
+  texture_window: 4.0        # pixels: Gaussian window of the texture measure
+  border: 4                  # pixels from the image border ignored
+  normal_radius: 6           # pixels: scan neighbours of the local plane
+  normal_distance: 0.15      # fraction of the depth: neighbours kept for the plane
+  min_view_cosine: 0.05      # planes seen more edge-on are dropped
+  occlusion_radius: 3        # pixels
+  occlusion_tolerance: 0.2   # fraction of the depth a nearer point must be to hide one
+  image_level: 0             # images halved this many times (0 = full resolution), [0, 4]
+  num_scales: 3              # blur scales solved coarse to fine, [1, 6]
+  blur_sigma: 0.5            # pixels: blur of the finest scale (doubles per scale)
+  patch_spacing: 1.5         # pixels: grid step of the 3 x 3 patch
+  loss_scale: 30.0           # grey levels: Huber scale of a patch residual
+  max_iterations: 50         # Levenberg-Marquardt iterations per scale
+  num_threads: 0             # <= 0: all cores

@@ -23,6 +23,13 @@ add_executable(urbanmvs main.cc commands.cc reconstruct_command.cc export_comman
 target_compile_definitions(urbanmvs PRIVATE URBANMVS_CLI_WITH_EXPORT=1)
 target_link_libraries(urbanmvs PRIVATE urbanmvs_cli_commands urbanmvs::export)
 urbanmvs_set_warnings(urbanmvs)
+# `calib` (LiDAR-camera extrinsic, Ceres) only in urbanmvs: urbanmvs-gpu and the commands library
+# stay free of Ceres. calib/ is added after sdk/, so the target is linked by name.
+if(EXISTS ${PROJECT_SOURCE_DIR}/calib/CMakeLists.txt)
+  target_sources(urbanmvs PRIVATE calib_command.cc)
+  target_compile_definitions(urbanmvs PRIVATE URBANMVS_CLI_WITH_CALIB=1)
+  target_link_libraries(urbanmvs PRIVATE urbanmvs_calib)
+endif()
 install(TARGETS urbanmvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # urbanmvs-gpu: the same commands without PCL (whose VTK closure is ~90 MB), small enough to copy to GPU

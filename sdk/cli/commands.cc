@@ -13,6 +13,9 @@ int RunAblation(int argc, char** argv);
 #ifdef URBANMVS_CLI_WITH_EXPORT
 int RunExport(int argc, char** argv);
 #endif
+#ifdef URBANMVS_CLI_WITH_CALIB
+int RunCalib(int argc, char** argv);
+#endif
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
@@ -25,6 +28,9 @@ const std::vector<Command>& Commands() {
       {"ablation", "the paper's ablation table (MS, KP, GC, Ref) against LiDAR ground truth", RunAblation},
 #ifdef URBANMVS_CLI_WITH_EXPORT
       {"export", "export a tile map as PCD/PLY/LAS tiles with Autoware metadata", RunExport},
+#endif
+#ifdef URBANMVS_CLI_WITH_CALIB
+      {"calib", "refine or check the LiDAR-camera extrinsic from a drive's images (Ceres)", RunCalib},
 #endif
       {"seed-study", "RMSE vs number of seeds per provider, scored on held-out LiDAR (CSV + plot)", RunSeedStudy},
   };

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "test_data.h"
+#include "urbanmvs/calib/lidar_camera.h"
 #include "urbanmvs/export/map_export.h"
 #include "urbanmvs/fusion/fusion_options.h"
 #include "urbanmvs/io/config.h"
@@ -26,6 +27,7 @@ struct AllOptions {
   fusion::FusionOptions fusion;
   map::TileMapOptions map;
   map_export::ExportOptions export_options;
+  calib::LidarCameraOptions calib;
 };
 
 std::string Yaml(const AllOptions& o) {
@@ -36,6 +38,7 @@ std::string Yaml(const AllOptions& o) {
   w.Add("fusion", o.fusion);
   w.Add("map", o.map);
   w.Add("export", o.export_options);
+  w.Add("calib", o.calib);
   return w.str();
 }
 
@@ -47,6 +50,7 @@ AllOptions Read(const io::Config& config) {
   config.Read("fusion", &o.fusion);
   config.Read("map", &o.map);
   config.Read("export", &o.export_options);
+  config.Read("calib", &o.calib);
   return o;
 }
 
@@ -75,7 +79,7 @@ TEST(Configs, DefaultYamlHoldsEveryKeyWithTheStructDefaults) {
     const size_t at = text.find("\n" + key + ":", begin);
     EXPECT_TRUE(at != std::string::npos && at < end) << section << "." << key << " missing";
   }
-  for (const char* name : {"dataset", "patch_match", "refine", "seeds", "fusion", "map", "export"}) {
+  for (const char* name : {"dataset", "patch_match", "refine", "seeds", "fusion", "map", "export", "calib"}) {
     EXPECT_TRUE(config.Has(name)) << name;
   }
 }

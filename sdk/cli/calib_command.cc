@@ -1,0 +1,172 @@
+// urbanmvs calib refine-lidar|check DATASET: the LiDAR-to-camera extrinsic of a drive, from its own
+// images, poses and scans (urbanmvs/calib/lidar_camera.h). `refine-lidar` refines it and writes the
+// refined rig; `check` scores the current one and fails (exit code 3) when the images disagree,
+// so that a pipeline can refuse a badly calibrated drive.
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "args.h"
+#include "urbanmvs/calib/kitti_rig.h"
+#include "urbanmvs/calib/lidar_camera.h"
+#include "urbanmvs/calib/rig.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/io/config.h"
+#include "urbanmvs/io/dataset.h"
+
+namespace urbanmvs::cli {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180;
+// Default --max-score: 1 - mean correlation above which `check` fails. Measured (default options
+// but image_level 1): KITTI odometry 04 scores 0.14 with KITTI's extrinsic and 0.20-0.32 with it
+// perturbed by 1 degree / 5 cm; the synthetic street 0.155 true, 0.39-0.48 off by 2 degrees /
+// 10 cm (tests/calib/lidar_camera_*_test.cc). Other cameras and scenes may need their own value.
+constexpr double kDefaultMaxScore = 0.2;
+// `check` exits with this when the score is above --max-score (1 and 2 are errors and usage).
+constexpr int kCheckFailed = 3;
+
+const char kUsage[] =
+    "usage: urbanmvs calib refine-lidar DATASET [--out RIG.yaml] [--config FILE] [--frames A:B]\n"
+    "       urbanmvs calib check DATASET [--max-score X] [--config FILE] [--frames A:B]\n"
+    "\n"
+    "The LiDAR-to-camera extrinsic of a KITTI odometry or raw folder (images, poses and scans),\n"
+    "judged by the images themselves: LiDAR points projected into neighbouring frames must land "
+    "on\n"
+    "the same texture (photometric consistency; urbanmvs/calib/lidar_camera.h).\n"
+    "\n"
+    "  refine-lidar   refines T_camera_lidar with Ceres from the dataset's calibration; prints "
+    "the\n"
+    "                 correction per axis, its standard deviation and the score before and after,\n"
+    "                 and writes the sensor rig with the refined LiDAR pose (--out).\n"
+    "  check          prints the score of the dataset's extrinsic: 1 - the mean correlation of "
+    "the\n"
+    "                 images at the LiDAR points (0 = perfect); exits with 3 if it is above\n"
+    "                 --max-score.\n"
+    "\n"
+    "  --out RIG.yaml   rig YAML to write (refine-lidar; default: print the correction only)\n"
+    "  --max-score X    check: largest accepted score, in [0, 2] (default 0.2)\n"
+    "  --config FILE    YAML with a calib: section (configs/default.yaml lists its keys)\n"
+    "  --frames A:B     frame numbers A to B inclusive (default all)\n";
+
+struct Input {
+  Sequence seq;
+  calib::Rig rig;
+  calib::LidarCameraOptions options;
+  std::string camera;  // the rig's name of the frames' camera, "cam2"
+};
+
+Input Load(const Args& args) {
+  if (args.Positional().size() != 2) throw UsageError("expected one DATASET folder (see --help)");
+  const std::string path = args.Positional()[1];
+  Input in;
+  if (args.Has("config")) {
+    const io::Config config = io::Config::Load(args.Get("config"));
+    config.Read("calib", &in.options);
+    config.CheckNoUnusedKeys();
+  }
+  std::string error;
+  if (!in.options.Check(&error)) throw UsageError("calib." + error);
+  io::DatasetOptions dataset;
+  dataset.format = io::DetectDatasetFormat(path);
+  const auto [first, last] = args.GetRange("frames", {0, -1});
+  dataset.first_frame = first;
+  dataset.last_frame = last;
+  dataset.grey = true;
+  dataset.load_scans = true;
+  std::printf("reading the rig of %s\n", path.c_str());
+  std::fflush(stdout);
+  in.rig = calib::ReadDatasetRig(path);
+  in.camera = calib::KittiCameraName(dataset.camera);
+  in.rig.Require(in.camera, calib::SensorKind::kCamera);
+  in.rig.Require(calib::kKittiLidar, calib::SensorKind::kLidar);
+  std::printf("reading frames, poses and scans\n");
+  std::fflush(stdout);
+  in.seq = io::ReadDataset(path, dataset);
+  if (!in.seq.has_lidar_extrinsic) throw InputError(path, "no LiDAR-to-camera extrinsic");
+  std::printf("%d frames, %zu scans\n", in.seq.size(), in.seq.scans.size());
+  return in;
+}
+
+void PrintScore(const char* label, const calib::ConsistencyScore& s) {
+  std::printf(
+      "%-8s score %.4f (correlation %.4f, mean |difference| %.2f grey levels; %d points, "
+      "%d pairs)\n",
+      label, 1 - s.correlation, s.correlation, s.mean_abs_difference, s.num_points, s.num_pairs);
+}
+
+int RefineLidar(const Args& args) {
+  const Input in = Load(args);
+  std::printf("refining T_camera_lidar (Ceres; coarse to fine over %d scales)\n",
+              in.options.num_scales);
+  std::fflush(stdout);
+  const calib::RefinementResult r =
+      calib::RefineLidarCamera(in.seq, in.seq.T_camera_lidar, in.options);
+  std::printf("%d scans, %d points, %d residuals, %d iterations, %.1f s\n", r.num_scans,
+              r.num_points, r.num_residuals, r.iterations, r.seconds);
+  std::printf("\n%-12s %12s %12s %12s\n", "axis", "change", "sigma", "unit");
+  const char* axes[3] = {"x (right)", "y (down)", "z (forward)"};
+  for (int a = 0; a < 3; ++a) {
+    std::printf("rot %-8s %12.4f %12.4f %12s\n", axes[a], r.rotation_change(a) / kDegree,
+                r.sigma(a) / kDegree, "deg");
+  }
+  for (int a = 0; a < 3; ++a) {
+    std::printf("trans %-6s %12.2f %12.2f %12s\n", axes[a], r.translation_change(a) * 100,
+                r.sigma(3 + a) * 100, "cm");
+  }
+  if (!r.covariance_valid) std::printf("(covariance not available: rank deficient)\n");
+  std::printf("\n");
+  PrintScore("before:", r.before);
+  PrintScore("after:", r.after);
+  if (args.Has("out")) {
+    calib::Rig rig = in.rig;
+    rig.SetTransform(in.camera, calib::kKittiLidar, r.T_camera_lidar);
+    calib::WriteRig(args.Get("out"), rig);
+    std::printf("wrote %s\n", args.Get("out").c_str());
+  }
+  return 0;
+}
+
+int Check(const Args& args) {
+  const double max_score = args.GetDouble("max-score", kDefaultMaxScore);
+  if (!(max_score >= 0 && max_score <= 2)) throw UsageError("--max-score must be in [0, 2]");
+  const Input in = Load(args);
+  std::printf("scoring T_camera_lidar\n");
+  std::fflush(stdout);
+  const calib::ConsistencyScore s =
+      calib::ScoreLidarCamera(in.seq, in.seq.T_camera_lidar, in.options);
+  PrintScore("extrinsic:", s);
+  const double score = 1 - s.correlation;
+  if (score > max_score) {
+    std::printf(
+        "FAIL: score %.4f > --max-score %.4f: the LiDAR extrinsic disagrees with the "
+        "images (urbanmvs calib refine-lidar refines it)\n",
+        score, max_score);
+    return kCheckFailed;
+  }
+  std::printf("OK: score %.4f <= --max-score %.4f\n", score, max_score);
+  return 0;
+}
+
+}  // namespace
+
+int RunCalib(int argc, char** argv) {
+  const Args args(argc, argv, {"out", "config", "frames", "max-score"});
+  if (args.Help() || args.Positional().empty()) {
+    std::cout << kUsage;
+    return args.Help() ? 0 : 2;
+  }
+  const std::string& sub = args.Positional()[0];
+  if (sub == "refine-lidar") {
+    if (args.Has("max-score")) throw UsageError("--max-score is for `calib check`");
+    return RefineLidar(args);
+  }
+  if (sub == "check") {
+    if (args.Has("out")) throw UsageError("--out is for `calib refine-lidar`");
+    return Check(args);
+  }
+  throw UsageError("unknown subcommand '" + sub + "' (refine-lidar or check; see --help)");
+}
+
+}  // namespace urbanmvs::cli

@@ -1,0 +1,167 @@
+// `urbanmvs calib`: the built executable run on KITTI odometry 04 (a few frames, skipped without
+// the data) and on bad input: its help, the refined rig it writes, the exit code of `check` for
+// the true and for a perturbed extrinsic, and one-line errors naming the file and the field.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "calib_test_util.h"
+#include "test_data.h"
+#include "urbanmvs/calib/rig.h"
+
+namespace urbanmvs::calib {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Run Urbanmvs(const std::string& args) {
+  Run run;
+  const std::string command = std::string(URBANMVS_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[4096];
+  for (size_t n; (n = fread(buffer, 1, sizeof(buffer), pipe)) > 0;) run.output.append(buffer, n);
+  const int status = pclose(pipe);
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A KITTI odometry folder whose images, poses and scans are links to the real ones and whose
+// calib.txt is `calib` (never a copy of the data).
+std::string LinkedDataset(const std::string& name, const std::string& calib) {
+  const std::string data = ::urbanmvs::testing::DataPath("kitti_odometry_04");
+  const std::string dir = ::urbanmvs::testing::TempDir(name);
+  for (const char* sub : {"image_2", "image_3", "velodyne", "poses", "times.txt"}) {
+    fs::create_symlink(fs::path(data) / sub, fs::path(dir) / sub);
+  }
+  std::ofstream(dir + "/calib.txt") << calib;
+  return dir;
+}
+
+// calib.txt with Tr replaced by `T_cam0_velo`.
+std::string CalibWithTr(const std::string& calib, const Pose& T) {
+  std::istringstream in(calib);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("Tr:", 0) == 0) {
+      line = "Tr:";
+      char number[32];
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 4; ++c) {
+          std::snprintf(number, sizeof(number), " %.12e", T.matrix()(r, c));
+          line += number;
+        }
+      }
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+Pose ReadTr(const std::string& calib) {
+  const size_t at = calib.find("Tr:");
+  std::istringstream in(calib.substr(at + 3));
+  Pose T = Pose::Identity();
+  for (int i = 0; i < 12; ++i) in >> T.matrix()(i / 4, i % 4);
+  return T;
+}
+
+TEST(CalibCli, HelpAndUsageErrors) {
+  Run r = Urbanmvs("calib --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("urbanmvs calib refine-lidar DATASET"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--max-score"), std::string::npos);
+  r = Urbanmvs("--help");
+  EXPECT_NE(r.output.find("calib"), std::string::npos);
+  r = Urbanmvs("calib calibrate /tmp");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("unknown subcommand 'calibrate'"), std::string::npos) << r.output;
+  r = Urbanmvs("calib check /tmp --max-score -1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--max-score"), std::string::npos) << r.output;
+}
+
+TEST(CalibCli, MissingDatasetIsOneLineNamingIt) {
+  const Run r = Urbanmvs("calib check /nonexistent/drive");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("urbanmvs calib: error: /nonexistent/drive"), std::string::npos)
+      << r.output;
+}
+
+TEST(CalibCli, CorruptCalibNamesFileAndField) {
+  URBANMVS_REQUIRE_DATA(data, "kitti_odometry_04");
+  std::string calib = ReadText(data + "/calib.txt");
+  calib.replace(calib.find("Tr: -1.857739385241e-03"), 23, "Tr: nan");
+  const std::string dir = LinkedDataset("calib_cli_corrupt", calib);
+  const Run r = Urbanmvs("calib refine-lidar " + dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find(dir + "/calib.txt: line 5 (Tr): 'nan' is not a finite number"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(CalibCli, BadConfigKeyIsAnError) {
+  URBANMVS_REQUIRE_DATA(data, "kitti_odometry_04");
+  const std::string config = ::urbanmvs::testing::TempDir("calib_cli_config") + "/c.yaml";
+  std::ofstream(config) << "calib:\n  max_scan: 3\n";
+  const Run r = Urbanmvs("calib check " + data + " --config " + config);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("calib.max_scan"), std::string::npos) << r.output;
+}
+
+// The check passes KITTI's extrinsic and refuses one off by 1 degree / 5 cm; refine-lidar writes
+// a rig whose LiDAR moved back towards KITTI's extrinsic.
+TEST(CalibCli, CheckAndRefineOnKitti) {
+  URBANMVS_REQUIRE_DATA(data, "kitti_odometry_04");
+  const std::string config = ::urbanmvs::testing::TempDir("calib_cli_kitti") + "/c.yaml";
+  std::ofstream(config) << "calib:\n  image_level: 1\n  max_scans: 6\n";
+  const std::string flags = " --frames 0:20 --config " + config;
+  Run r = Urbanmvs("calib check " + data + flags);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("OK: score"), std::string::npos) << r.output;
+
+  const std::string calib = ReadText(data + "/calib.txt");
+  const Pose truth = ReadTr(calib);
+  // 1 degree of yaw and 5 cm to the right, in camera axes.
+  Pose wrong = truth;
+  wrong.linear() =
+      Eigen::AngleAxisd(1 * testing::kDegree, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+      truth.linear();
+  wrong.translation().x() += 0.05;
+  const std::string dir = LinkedDataset("calib_cli_perturbed", CalibWithTr(calib, wrong));
+  r = Urbanmvs("calib check " + dir + flags);
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("FAIL: score"), std::string::npos) << r.output;
+
+  const std::string out = dir + "/rig.yaml";
+  r = Urbanmvs("calib refine-lidar " + dir + flags + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("rot x (right)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("wrote " + out), std::string::npos) << r.output;
+  const Rig rig = ReadRig(out);
+  const Eigen::Matrix<double, 6, 1> before = ExtrinsicDifference(wrong, truth);
+  const Eigen::Matrix<double, 6, 1> after =
+      ExtrinsicDifference(rig.Transform("cam0", "velodyne"), truth);
+  EXPECT_LT(after.head<3>().norm(), 0.5 * before.head<3>().norm());
+}
+
+}  // namespace
+}  // namespace urbanmvs::calib
