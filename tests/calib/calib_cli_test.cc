@@ -20,13 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct RunResult {
   int code = -1;
   std::string output;  // stdout and stderr
 };
 
-Run Urbanmvs(const std::string& args) {
-  Run run;
+RunResult Urbanmvs(const std::string& args) {
+  RunResult run;
   const std::string command = std::string(URBANMVS_BINARY) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
@@ -85,7 +85,7 @@ Pose ReadTr(const std::string& calib) {
 }
 
 TEST(CalibCli, HelpAndUsageErrors) {
-  Run r = Urbanmvs("calib --help");
+  RunResult r = Urbanmvs("calib --help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("urbanmvs calib refine-lidar DATASET"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--max-score"), std::string::npos);
@@ -100,7 +100,7 @@ TEST(CalibCli, HelpAndUsageErrors) {
 }
 
 TEST(CalibCli, MissingDatasetIsOneLineNamingIt) {
-  const Run r = Urbanmvs("calib check /nonexistent/drive");
+  const RunResult r = Urbanmvs("calib check /nonexistent/drive");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("urbanmvs calib: error: /nonexistent/drive"), std::string::npos)
       << r.output;
@@ -111,7 +111,7 @@ TEST(CalibCli, CorruptCalibNamesFileAndField) {
   std::string calib = ReadText(data + "/calib.txt");
   calib.replace(calib.find("Tr: -1.857739385241e-03"), 23, "Tr: nan");
   const std::string dir = LinkedDataset("calib_cli_corrupt", calib);
-  const Run r = Urbanmvs("calib refine-lidar " + dir);
+  const RunResult r = Urbanmvs("calib refine-lidar " + dir);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find(dir + "/calib.txt: line 5 (Tr): 'nan' is not a finite number"),
             std::string::npos)
@@ -122,7 +122,7 @@ TEST(CalibCli, BadConfigKeyIsAnError) {
   URBANMVS_REQUIRE_DATA(data, "kitti_odometry_04");
   const std::string config = ::urbanmvs::testing::TempDir("calib_cli_config") + "/c.yaml";
   std::ofstream(config) << "calib:\n  max_scan: 3\n";
-  const Run r = Urbanmvs("calib check " + data + " --config " + config);
+  const RunResult r = Urbanmvs("calib check " + data + " --config " + config);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("calib.max_scan"), std::string::npos) << r.output;
 }
@@ -134,7 +134,7 @@ TEST(CalibCli, CheckAndRefineOnKitti) {
   const std::string config = ::urbanmvs::testing::TempDir("calib_cli_kitti") + "/c.yaml";
   std::ofstream(config) << "calib:\n  image_level: 1\n  max_scans: 6\n";
   const std::string flags = " --frames 0:20 --config " + config;
-  Run r = Urbanmvs("calib check " + data + flags);
+  RunResult r = Urbanmvs("calib check " + data + flags);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("OK: score"), std::string::npos) << r.output;
 
