@@ -12,12 +12,14 @@
 //    a depth range (far points have too little parallax), on a surface that the scan shows flat;
 //  - a point hidden in a frame (behind a nearer point of the scan, seen from that camera) is not
 //    compared there, nor one the camera of frame s cannot see (the LiDAR sits higher);
-//  - residual: a 3 x 3 patch around the point, on the surface's plane fitted to the scan (so that
-//    a slanted road patch is warped as it should be), sampled in images s and j with the mean of
-//    each removed (an exposure offset does not count), and subtracted; images sampled by
-//    ceres::BiCubicInterpolator on a Gaussian pyramid (coarse to fine, points re-picked and
-//    visibility recomputed at each level); robust (Huber) loss against outliers (moving objects,
-//    reflections, misjudged occlusion);
+//  - residual: the point's pixel in image s is held fixed while the extrinsic moves the scan's
+//    surface (the plane fitted around the point): the rays of a 3 x 3 patch around that pixel
+//    meet the plane, and image j is sampled where it sees those surface points; both patches have
+//    their mean removed (an exposure offset does not count) and are subtracted. A fixed
+//    reference pixel keeps the cost unbiased (points cannot lower it by sliding onto flat image
+//    areas). Images are sampled by ceres::BiCubicInterpolator on a Gaussian scale space (coarse
+//    to fine, points re-picked and visibility recomputed at each scale); robust (Huber) loss
+//    against outliers (moving objects, reflections, misjudged occlusion);
 //  - T_camera_lidar is a quaternion + translation on ceres::ProductManifold<QuaternionManifold,
 //    EuclideanManifold<3>>; its uncertainty comes from ceres::Covariance at the solution.
 // What can be observed depends on the scene: a point moved along the surface it lies on stays
