@@ -7,4 +7,4 @@ urbanmvs_add_test(mvs_cuda_test SOURCES patch_match_cuda_test.cc DEPS urbanmvs::
 set_tests_properties(mvs_cuda_test PROPERTIES LABELS gpu)
 # Real KITTI data on the CPU (skipped without the data).
 urbanmvs_add_test(mvs_kitti_test SOURCES patch_match_kitti_test.cc
-  DEPS urbanmvs::mvs urbanmvs::io urbanmvs::eval TIMEOUT 1800)
+  DEPS urbanmvs::mvs urbanmvs::refine urbanmvs::io urbanmvs::eval TIMEOUT 1800)

@@ -1,6 +1,8 @@
 // PatchMatch on real KITTI odometry 04 on the CPU at half resolution, under the BASELINES.md protocol:
 // frames 10-14 scored against their own LiDAR (occlusion-filtered), dense and after the multi-view consistency
 // filter. Frames 8-16 are reconstructed so that every scored frame has its protocol sources i-2 .. i+2.
+// The KITTI configuration includes the paper's Ref stage (the global refiner after every scale): on the GPU at
+// this resolution it lifts the mv-filtered completeness of frames 8-16 from 0.50 to 0.65 (docs/BENCHMARKS.md).
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 #include "urbanmvs/io/kitti_odometry.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/mvs/source_views.h"
+#include "urbanmvs/refine/graph_refiner.h"
 
 namespace urbanmvs {
 namespace {
@@ -31,9 +34,15 @@ TEST(PatchMatchKitti, HalfResolutionFrames10To14) {
   }
   // The KITTI configuration of the repository (configs/kitti.yaml) on the CPU.
   mvs::PatchMatchOptions options;
-  io::Config::Load(testing::SourceDir() + "/configs/kitti.yaml").Read("patch_match", &options);
-  options.backend = mvs::Backend::kCpu;
+  refine::RefinerOptions refiner_options;
+  const io::Config config = io::Config::Load(testing::SourceDir() + "/configs/kitti.yaml");
+  config.Read("patch_match", &options);
+  config.Read("refine", &refiner_options);
+  options.backend = refiner_options.backend = mvs::Backend::kCpu;
+  ASSERT_TRUE(options.refine);
+  refine::GraphRefiner refiner(refiner_options);
   mvs::PatchMatch pm(options);
+  pm.SetRefiner(&refiner);
   const std::vector<DepthNormalMaps> maps = pm.Run(seq);
 
   std::vector<Pose> poses;

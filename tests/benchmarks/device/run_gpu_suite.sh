@@ -19,4 +19,4 @@ nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=c
 SAN=$(command -v compute-sanitizer || ls /usr/local/cuda*/bin/compute-sanitizer 2>/dev/null | head -1)
 . "$(dirname "$0")/suite_${1:-default}.sh"
 tar czf "$OUT/json.tgz" -C "$OUT" json
-grep -E "^===|per frame|^mean" "$LOG" | tail -60
+grep -E "^===|per frame|^mean|^all 3|^lidar|^none" "$LOG" | tail -80

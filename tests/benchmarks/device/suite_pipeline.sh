@@ -2,7 +2,7 @@
 # Data: pack_kitti.py --keep-colmap.
 D=.devdata/kitti_odometry_04
 U="$B urbanmvs-gpu"
-run ablation 300 $U ablation $D --config configs/kitti.yaml --out "$OUT/RESULTS.md" --json "$OUT/json/ablation.json" --quiet
-run seeds_lidar5 200 $U seed-study $D --config configs/kitti.yaml --backend cuda --providers lidar --counts 0,all --seed-fraction 0.05 --out "$OUT/json/seeds_lidar5" --quiet
-run seed_study 300 $U seed-study $D --config configs/kitti.yaml --backend cuda --providers lidar,keypoints --counts 0,100,300,1000,3000,10000,all --noise 0,5 --out "$OUT/json/seed_study" --quiet
-run reconstruct 200 $U reconstruct $D --config configs/kitti.yaml --out /tmp/map04
+run ablation 240 $U ablation $D --config configs/kitti.yaml --out "$OUT/RESULTS.md" --json "$OUT/json/ablation.json" --quiet
+run seeds_lidar5 120 $U seed-study $D --config configs/kitti.yaml --backend cuda --providers lidar --counts 0,all --seed-fraction 0.05 --out "$OUT/json/seeds_lidar5" --quiet
+run seed_study 200 $U seed-study $D --config configs/kitti.yaml --backend cuda --providers lidar,keypoints --counts 0,100,1000,10000,all --out "$OUT/json/seed_study" --quiet
+run reconstruct 120 $U reconstruct $D --config configs/kitti.yaml --backend cuda --out /tmp/map04

@@ -35,15 +35,20 @@ struct ImageSampler {
     return tex2D<float>(static_cast<cudaTextureObject_t>(texture), u + 0.5f, v + 0.5f) * 255.f;
 #else
     const float fu = floorf(u), fv = floorf(v);
-    int x0 = static_cast<int>(fu), y0 = static_cast<int>(fv);
     const float a = u - fu, b = v - fv;
-    if (x0 >= 0 && y0 >= 0 && x0 + 1 < width && y0 + 1 < height) {
+    // The bounds are tested on the floats: a huge or infinite coordinate would overflow the int (and a
+    // NaN fails every comparison, so it takes the clamped path).
+    if (fu >= 0.f && fv >= 0.f && fu < static_cast<float>(width - 1) && fv < static_cast<float>(height - 1)) {
+      const int x0 = static_cast<int>(fu), y0 = static_cast<int>(fv);
       // Inside: the four texels without clamping (same arithmetic as below).
       const uint8_t* r0 = data + y0 * pitch + x0;
       const uint8_t* r1 = r0 + pitch;
       const float p00 = Load(r0), p10 = Load(r0 + 1), p01 = Load(r1), p11 = Load(r1 + 1);
       return (1.f - b) * ((1.f - a) * p00 + a * p10) + b * ((1.f - a) * p01 + a * p11);
     }
+    // Clamped to one texel beyond the border before the conversion, so that x0 + 1 cannot overflow.
+    int x0 = static_cast<int>(fmaxf(-1.f, fminf(fu, static_cast<float>(width))));
+    int y0 = static_cast<int>(fmaxf(-1.f, fminf(fv, static_cast<float>(height))));
     int x1 = x0 + 1, y1 = y0 + 1;
     x0 = x0 < 0 ? 0 : (x0 >= width ? width - 1 : x0);
     x1 = x1 < 0 ? 0 : (x1 >= width ? width - 1 : x1);
