@@ -8,19 +8,17 @@
 #include <memory>
 
 #include "args.h"
+#include "reconstruct_setup.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/export/map_export.h"  // ExportOptions only, unless URBANMVS_CLI_WITH_EXPORT
 #include "urbanmvs/fusion/streaming_fusion.h"
-#include "urbanmvs/io/config.h"
-#include "urbanmvs/io/dataset.h"
 #include "urbanmvs/map/tile_map.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/refine/graph_refiner.h"
 #include "urbanmvs/sensors/seed_provider.h"
-#include "urbanmvs/sim/synthetic_street.h"
 
 namespace fs = std::filesystem;
 
@@ -43,19 +41,6 @@ const char kUsage[] =
     "  --backend B       cpu or cuda, for PatchMatch and the refiner (overrides the config)\n"
     "  --seeds P         seed provider (overrides seeds.provider): " ;
 
-struct Sections {
-  io::DatasetOptions dataset;
-  mvs::PatchMatchOptions patch_match;
-  refine::RefinerOptions refine;
-  fusion::FusionOptions fusion;
-  map::TileMapOptions map;
-  map_export::ExportOptions export_options;
-};
-
-void CheckOrThrow(bool ok, const std::string& section, const std::string& error) {
-  if (!ok) throw UsageError(section + "." + error);
-}
-
 }  // namespace
 
 int RunReconstruct(int argc, char** argv) {
@@ -70,55 +55,12 @@ int RunReconstruct(int argc, char** argv) {
   if (!args.Has("out")) throw UsageError("--out MAP_DIR is required");
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
 
-  Sections s;
-  io::Config config;
-  if (args.Has("config")) config = io::Config::Load(args.Get("config"));
-  config.Read("dataset", &s.dataset);
-  config.Read("patch_match", &s.patch_match);
-  config.Read("refine", &s.refine);
-  config.Read("fusion", &s.fusion);
-  config.Read("map", &s.map);
-  config.Read("export", &s.export_options);
-  std::unique_ptr<sensors::SeedProvider> provider =
-      args.Has("seeds") ? sensors::CreateSeedProvider(args.Get("seeds"), config)
-                        : sensors::CreateSeedProvider(config);
-  config.CheckNoUnusedKeys();
-  if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &s.patch_match.backend)) {
-    throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
-  }
-  s.refine.backend = s.patch_match.backend;  // the refiner runs where PatchMatch keeps the maps
-  const auto range = args.GetRange("frames", {s.dataset.first_frame, s.dataset.last_frame});
-  s.dataset.first_frame = range.first;
-  s.dataset.last_frame = range.second;
-  std::string error;
-  CheckOrThrow(s.patch_match.Check(&error), "patch_match", error);
-  CheckOrThrow(s.refine.Check(&error), "refine", error);
-  CheckOrThrow(s.fusion.Check(&error), "fusion", error);
-  CheckOrThrow(s.map.Check(&error), "map", error);
-#ifdef URBANMVS_CLI_WITH_EXPORT
-  CheckOrThrow(s.export_options.Check(&error), "export", error);
-#endif
+  ReconstructSetup s = ReadReconstructSetup(args);
 
   // --- Input ---------------------------------------------------------------------------------------
   Timer total;
-  Sequence sequence;
   std::string source;
-  if (args.Positional().empty()) {
-    sim::SyntheticStreetOptions street;
-    street.width = 416;
-    street.height = 128;
-    street.num_frames = 8;
-    LogInfo(StrCat("reconstruct: rendering the synthetic street (", street.width, "x", street.height, ", ",
-                   street.num_frames, " frames)"));
-    sequence = sim::GenerateStreet(street).sequence;
-    source = "synthetic street";
-  } else {
-    source = args.Positional()[0];
-    if (provider->name() == "lidar") s.dataset.load_scans = true;
-    if (provider->name() == "stereo") s.dataset.load_right = true;
-    sequence = io::ReadDataset(source, s.dataset);
-  }
-  if (sequence.frames.empty()) throw InputError(source, "no frames in the requested range");
+  const Sequence sequence = LoadReconstructSequence(args, &s, &source);
   const double input_seconds = total.Seconds();
 
   // --- Map ---------------------------------------------------------------------------------------
@@ -147,17 +89,9 @@ int RunReconstruct(int argc, char** argv) {
   // uninterrupted run.
   const int history = 2 * s.patch_match.num_scales * (s.patch_match.num_geom_iterations + 1);
   const int first = std::max(0, resume_from - history);
-  Sequence part;
-  part.source = sequence.source;
-  part.T_camera_lidar = sequence.T_camera_lidar;
-  part.has_lidar_extrinsic = sequence.has_lidar_extrinsic;
-  for (int i = first; i < n; ++i) {
-    part.frames.push_back(sequence.frames[i]);
-    if (sequence.HasRight()) part.right_frames.push_back(sequence.right_frames[i]);
-    if (sequence.HasScans()) part.scans.push_back(sequence.scans[i]);
-  }
+  const Sequence part = SubSequence(sequence, first, n);
   SequenceFrameSource frames(part);
-  const auto seeds = sensors::MakeSeedFunction(*provider, part);
+  const auto seeds = sensors::MakeSeedFunction(*s.provider, part);
   const int checkpoint_every = 10;
   Progress progress("reconstruct", n - resume_from);
   size_t points = 0;
@@ -174,7 +108,7 @@ int RunReconstruct(int argc, char** argv) {
           if ((frame + 1) % checkpoint_every == 0) tile_map.Checkpoint(frame + 1, fusion.SaveState());
           progress.Advance();
         },
-        provider->name() == "none" ? nullptr : seeds);
+        s.provider->name() == "none" ? nullptr : seeds);
   }
   for (fusion::FusedBatch& b : fusion.Finish()) {
     points += b.cloud.size();

@@ -15,3 +15,9 @@ if(TARGET urbanmvs_export)
 endif()
 urbanmvs_add_benchmark(refine_benchmark SOURCES refine_benchmark.cc
   DEPS urbanmvs::refine urbanmvs::sim urbanmvs::gpu urbanmvs_cli_args)
+if(TARGET urbanmvs-mpi)
+  urbanmvs_add_benchmark(scaling_benchmark SOURCES scaling_benchmark.cc DEPS urbanmvs::core urbanmvs_cli_args)
+  target_compile_definitions(scaling_benchmark PRIVATE URBANMVS_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+    URBANMVS_MPI_BIN="$<TARGET_FILE:urbanmvs-mpi>")
+  add_dependencies(scaling_benchmark urbanmvs-mpi)
+endif()

@@ -1,0 +1,63 @@
+// How a sequence is split over the ranks of a distributed run (urbanmvs-mpi), and which rank owns
+// which map tile. Pure functions: no MPI here, so the plan is unit-tested on its own.
+//
+// Frames. Rank r owns a contiguous block [begin, end) of the sequence (near-equal blocks in rank
+// order) and runs PatchMatch over a wider block [compute_begin, compute_end): the owned frames plus
+// `reach` frames on each side, so that every owned frame's depth and normal maps equal those of a
+// run over the whole sequence (PatchMatch draws its random numbers by frame number, so a frame's
+// maps depend only on the frames it reads, see PatchMatchReach). Frames outside the owned block are
+// computed and discarded.
+//
+// Fusion needs no halo: its state (the window's maps and used-pixel masks, fusion::StreamingFusion
+// SaveState) travels from rank r to rank r + 1 once rank r has pushed its last owned frame, and
+// rank r + 1 continues exactly where rank r left off. A halo the size of the fusion window would
+// not be exact: whether a pixel is emitted depends on the used-pixel masks that every earlier
+// reference left, a chain that reaches back to the first frame. The cost is that fusion, the cheap
+// stage, runs rank after rank while PatchMatch, the expensive one, runs on all ranks at once.
+//
+// Tiles. Every tile of the map is owned by exactly one rank (TileOwner: a hash of the tile
+// coordinates, so neighbouring tiles spread over the ranks); points a rank fuses in a tile it does
+// not own are sent to the owner, which alone writes that tile.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "urbanmvs/mvs/patch_match_options.h"
+
+namespace urbanmvs::distributed {
+
+// Frames on either side of a frame that PatchMatch reads to compute its maps (the dependency
+// reach). With N_geom > 0 geometric passes per level at L levels: the final maps of frame i read
+// the maps of the previous pass of its sources (at most max_source_offset frames away), L * N_geom
+// times in a chain (photometric stages read only the sources' images, and the upsampling reads the
+// frame's own coarser maps); the frames at the end of that chain need their own sources' images,
+// and a frame's source selection looks at every frame within max_source_offset (near the ends of a
+// sequence the search shifts inwards). So reach = max_source_offset * (L * N_geom + 1); without
+// geometric passes it is max_source_offset.
+int PatchMatchReach(const mvs::PatchMatchOptions& options);
+
+struct Shard {
+  int rank = 0;
+  int begin = 0, end = 0;  // owned frames [begin, end), positions in the sequence
+  int compute_begin = 0,
+      compute_end = 0;  // frames PatchMatch runs on, a superset of the owned ones
+
+  int num_owned() const { return end - begin; }
+  int num_computed() const { return compute_end - compute_begin; }
+  bool empty() const { return begin == end; }
+};
+
+// One shard per rank, in rank order. Ranks beyond the number of frames get an empty shard (they
+// still own tiles). Throws std::invalid_argument for num_frames < 0, num_ranks < 1 or reach < 0.
+std::vector<Shard> PlanShards(int num_frames, int num_ranks, int reach);
+
+// The rank that owns tile (x, y): deterministic (the same on every rank and in every run), total
+// (every tile has an owner in [0, num_ranks)) and spread evenly. Throws std::invalid_argument for
+// num_ranks < 1.
+int TileOwner(int tile_x, int tile_y, int num_ranks);
+
+// "rank 1: frames 4..7 (computes 1..7)" lines, one per shard, for the log.
+std::string DescribeShards(const std::vector<Shard>& shards);
+
+}  // namespace urbanmvs::distributed

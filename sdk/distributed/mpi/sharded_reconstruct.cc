@@ -1,0 +1,283 @@
+// The sharded pipeline (see shard_plan.h for why each piece is exact):
+//   1. every rank reads the cameras and poses of the whole range and plans the same shards;
+//   2. each rank runs PatchMatch (+ refiner) over its shard with the halo and keeps its owned
+//   frames;
+//   3. fusion runs rank after rank: rank r restores the fusion state rank r - 1 sent, pushes its
+//      owned frames and sends the state on (the last rank finishes the sequence);
+//   4. fused points go to the ranks owning their tiles (one all-to-all); each owner inserts them in
+//      rank order (= frame order) into its shard map and finalizes it;
+//   5. rank 0 merges the shard maps into MAP_DIR (tile files are moved, not rewritten).
+#include "sharded_reconstruct.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <utility>
+
+#include "args.h"
+#include "reconstruct_setup.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/core/progress.h"
+#include "urbanmvs/core/timer.h"
+#include "urbanmvs/distributed/map_merge.h"
+#include "urbanmvs/distributed/point_exchange.h"
+#include "urbanmvs/distributed/shard_plan.h"
+#include "urbanmvs/fusion/streaming_fusion.h"
+#include "urbanmvs/map/tile_map.h"
+#include "urbanmvs/mvs/patch_match.h"
+
+namespace fs = std::filesystem;
+
+namespace urbanmvs::distributed {
+namespace {
+
+using cli::UsageError;
+
+const char kUsage[] =
+    "usage: mpirun -np N urbanmvs-mpi [DATASET] --out MAP_DIR [--config FILE] [--frames A:B]\n"
+    "                                 [--backend cpu|cuda] [--seeds PROVIDER] [--quiet]\n"
+    "\n"
+    "`urbanmvs reconstruct` on N MPI ranks; the map equals the single-process one. Rank r owns a\n"
+    "block of frames and runs PatchMatch on it plus the frames its maps depend on; fusion passes\n"
+    "its state from rank to rank; every map tile is owned by one rank, which receives the points\n"
+    "that fall in it and writes it. Rank 0 writes MAP_DIR's manifest (on several machines MAP_DIR\n"
+    "must be on a shared file system). Export the map with `urbanmvs export MAP_DIR`.\n"
+    "Flags as for `urbanmvs reconstruct` (no --resume).\n";
+
+constexpr int kFusionStateTag = 1;
+
+// Frames of the shard [shard.compute_begin, shard.compute_end) with their images. A dataset is
+// read again for just that range; the poses are taken from the whole-range read `info`, since a
+// reader may place the world origin at the first frame it reads.
+Sequence LoadShard(const cli::Args& args, cli::ReconstructSetup* setup, const Sequence& info,
+                   const Shard& shard) {
+  if (shard.num_computed() == 0) return Sequence();
+  if (args.Positional().empty())
+    return cli::SubSequence(info, shard.compute_begin, shard.compute_end);
+  const io::DatasetOptions whole = setup->dataset;
+  setup->dataset.first_frame = info.frames[shard.compute_begin].index;
+  setup->dataset.last_frame = info.frames[shard.compute_end - 1].index;
+  std::string source;
+  Sequence part = cli::LoadReconstructSequence(args, setup, &source);
+  setup->dataset = whole;
+  if (part.size() != shard.num_computed()) {
+    throw InputError(source, StrCat("frames ", setup->dataset.first_frame, "..",
+                                    setup->dataset.last_frame, " hold ", part.size(),
+                                    " frames, the whole range had ", shard.num_computed()));
+  }
+  for (int k = 0; k < part.size(); ++k) {
+    const Frame& ref = info.frames[shard.compute_begin + k];
+    Frame& f = part.frames[k];
+    if (f.index != ref.index) {
+      throw InputError(source, StrCat("frame ", k, " of the shard is number ", f.index,
+                                      ", expected ", ref.index));
+    }
+    const Pose correction = ref.T_world_camera * f.T_world_camera.inverse();
+    f.T_world_camera = ref.T_world_camera;
+    if (part.HasRight())
+      part.right_frames[k].T_world_camera = correction * part.right_frames[k].T_world_camera;
+  }
+  return part;
+}
+
+// Keeps what fusion reads (depth, normal, cost): the owned maps of ranks > 0 wait for the fusion
+// state.
+DepthNormalMaps ForFusion(DepthNormalMaps&& maps) {
+  DepthNormalMaps kept;
+  kept.depth = std::move(maps.depth);
+  kept.normal = std::move(maps.normal);
+  kept.cost = std::move(maps.cost);
+  return kept;
+}
+
+struct RankReport {
+  double patch_match_seconds = 0;
+  double wait_seconds = 0;  // for the fusion state
+  double fusion_seconds = 0;
+  double exchange_seconds = 0;
+  size_t points_fused = 0, points_sent_away = 0, points_received = 0;
+  size_t tiles = 0;
+
+  std::string Encode() const {
+    return StrCat(patch_match_seconds, " ", wait_seconds, " ", fusion_seconds, " ",
+                  exchange_seconds, " ", points_fused, " ", points_sent_away, " ", points_received,
+                  " ", tiles);
+  }
+  static RankReport Decode(const std::string& text) {
+    RankReport r;
+    std::sscanf(text.c_str(), "%lf %lf %lf %lf %zu %zu %zu %zu", &r.patch_match_seconds,
+                &r.wait_seconds, &r.fusion_seconds, &r.exchange_seconds, &r.points_fused,
+                &r.points_sent_away, &r.points_received, &r.tiles);
+    return r;
+  }
+};
+
+}  // namespace
+
+int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
+  const int rank = comm.rank(), ranks = comm.size();
+  const cli::Args args(argc, argv, {"out", "config", "frames", "backend", "seeds"}, {"quiet"});
+  if (args.Help()) {
+    if (rank == 0) std::cout << kUsage;
+    return 0;
+  }
+  if (args.Positional().size() > 1) throw UsageError("expected at most one DATASET");
+  if (!args.Has("out")) throw UsageError("--out MAP_DIR is required");
+  if (args.Has("quiet") || rank != 0) SetLogLevel(LogLevel::kWarning);
+  if (rank != 0) {
+    SetLogSink([rank](LogLevel, const std::string& m) {
+      std::cerr << "[urbanmvs rank " << rank << "] " << m << "\n";
+    });
+  }
+  Timer total;
+  cli::ReconstructSetup setup = cli::ReadReconstructSetup(args);
+  const fs::path out = args.Get("out");
+  if (rank == 0 && fs::exists(out / "manifest.txt")) {
+    throw InputError((out / "manifest.txt").string(),
+                     "the folder already holds a map; choose another folder");
+  }
+
+  // --- Plan
+  // ----------------------------------------------------------------------------------------
+  std::string source;
+  const Sequence info = cli::LoadReconstructSequence(args, &setup, &source, /*load_images=*/false);
+  const int n = info.size();
+  const int reach = PatchMatchReach(setup.patch_match);
+  const std::vector<Shard> shards = PlanShards(n, ranks, reach);
+  const Shard& shard = shards[rank];
+  LogInfo(StrCat("urbanmvs-mpi: ", source, ", ", n, " frames on ", ranks,
+                 " ranks, PatchMatch reach ", reach, " frames\n", DescribeShards(shards)));
+
+  // --- PatchMatch over the shard
+  // -------------------------------------------------------------------
+  const Sequence part = LoadShard(args, &setup, info, shard);
+  const map::MapFrame map_frame = map::LocalMapFrame(setup.map.world_up);
+  const fs::path shard_dir = out / "shards" / StrCat("rank_", rank);
+  map::TileMap tile_map(shard_dir.string(), setup.map, map_frame, map::OpenMode::kOverwrite);
+  PointRouter router(ranks, [&](const Eigen::Vector3f& p) {
+    return tile_map.TileOf(map_frame.T_map_world * p.cast<double>());
+  });
+  fusion::StreamingFusion fusion(setup.fusion);
+  RankReport report;
+  std::vector<std::pair<int, DepthNormalMaps>>
+      pending;  // owned frames waiting for the fusion state
+  auto fuse = [&](int frame, DepthNormalMaps&& maps) {
+    const Timer timer;
+    for (fusion::FusedBatch& b :
+         fusion.Push(frame, part.frames[frame - shard.compute_begin], std::move(maps))) {
+      report.points_fused += b.cloud.size();
+      router.Add(b.cloud);
+    }
+    report.fusion_seconds += timer.Seconds();
+  };
+  mvs::PatchMatch patch_match(setup.patch_match);
+  std::unique_ptr<refine::GraphRefiner> refiner;
+  if (setup.patch_match.refine) {
+    refiner = std::make_unique<refine::GraphRefiner>(setup.refine);
+    patch_match.SetRefiner(refiner.get());
+  }
+  if (shard.num_computed() > 0) {
+    Progress progress(StrCat("rank ", rank, " PatchMatch"), shard.num_computed());
+    SequenceFrameSource frames(part);
+    const auto seeds = sensors::MakeSeedFunction(*setup.provider, part);
+    patch_match.Run(
+        frames,
+        [&](int i, DepthNormalMaps&& maps) {
+          const int frame = shard.compute_begin + i;
+          progress.Advance();
+          if (frame < shard.begin || frame >= shard.end)
+            return;  // a halo frame: computed for others
+          if (rank == 0) {
+            fuse(frame, std::move(maps));  // rank 0 starts the fusion: no state to wait for
+          } else {
+            pending.emplace_back(frame, ForFusion(std::move(maps)));
+          }
+        },
+        setup.provider->name() == "none" ? nullptr : seeds);
+    progress.Finish();
+  }
+  report.patch_match_seconds = patch_match.stats().total;
+
+  // --- Fusion, rank after rank
+  // ---------------------------------------------------------------------
+  if (rank > 0) {
+    const Timer wait;
+    fusion.RestoreState(comm.Receive(rank - 1, kFusionStateTag));
+    report.wait_seconds = wait.Seconds();
+    for (auto& [frame, maps] : pending) fuse(frame, std::move(maps));
+    pending.clear();
+  }
+  if (rank + 1 < ranks) {
+    comm.Send(rank + 1, kFusionStateTag, fusion.SaveState());
+  } else {
+    const Timer timer;
+    for (fusion::FusedBatch& b : fusion.Finish()) {
+      report.points_fused += b.cloud.size();
+      router.Add(b.cloud);
+    }
+    report.fusion_seconds += timer.Seconds();
+  }
+  if (rank == 0) LogInfo("urbanmvs-mpi: fusion done on every rank; exchanging border points");
+
+  // --- Border points to the tile owners
+  // ------------------------------------------------------------
+  const Timer exchange;
+  std::vector<std::string> outgoing(ranks);
+  for (int r = 0; r < ranks; ++r) {
+    outgoing[r] = EncodePoints(router.outgoing()[r]);
+    if (r != rank) report.points_sent_away += router.outgoing()[r].size();
+  }
+  router = PointRouter(ranks, nullptr);  // frees the routed points
+  std::vector<std::string> incoming = comm.AllToAll(outgoing);
+  outgoing.clear();
+  // Rank order is frame order (fusion ran rank after rank), so every voxel sums its points in the
+  // order of a single-process run.
+  for (int r = 0; r < ranks; ++r) {
+    const PointCloud cloud = DecodePoints(incoming[r], StrCat("points from rank ", r));
+    incoming[r].clear();
+    report.points_received += cloud.size();
+    tile_map.Insert(cloud);
+  }
+  tile_map.Finalize(n);
+  report.tiles = tile_map.Tiles().size();
+  report.exchange_seconds = exchange.Seconds();
+
+  // --- One map
+  // ---------------------------------------------------------------------------------------
+  const std::vector<std::string> reports = comm.AllGather(report.Encode());
+  if (rank != 0) return 0;
+  std::vector<std::string> shard_dirs;
+  for (int r = 0; r < ranks; ++r)
+    shard_dirs.push_back((out / "shards" / StrCat("rank_", r)).string());
+  const MergeStats merged = MergeShardMaps(out.string(), shard_dirs, n);
+  std::error_code ec;
+  fs::remove(out / "shards", ec);
+  const double seconds = total.Seconds();
+
+  std::printf("%-5s %-13s %-13s %11s %9s %9s %9s %11s %11s %6s\n", "rank", "owned", "computed",
+              "PatchMatch", "wait", "fusion", "exchange", "fused pts", "sent away", "tiles");
+  size_t fused_points = 0;
+  for (int r = 0; r < ranks; ++r) {
+    const RankReport rr = RankReport::Decode(reports[r]);
+    const Shard& s = shards[r];
+    fused_points += rr.points_fused;
+    std::printf("%-5d %-13s %-13s %10.2fs %8.2fs %8.2fs %8.2fs %11zu %11zu %6zu\n", r,
+                s.empty() ? "-" : StrCat(s.begin, "..", s.end - 1).c_str(),
+                s.empty() ? "-" : StrCat(s.compute_begin, "..", s.compute_end - 1).c_str(),
+                rr.patch_match_seconds, rr.wait_seconds, rr.fusion_seconds, rr.exchange_seconds,
+                rr.points_fused, rr.points_sent_away, rr.tiles);
+  }
+  std::printf(
+      "reconstructed %s on %d ranks: %d frames, %zu fused points, %lld map voxels in %d tiles\n",
+      source.c_str(), ranks, n, fused_points, merged.voxels, merged.tiles);
+  std::printf("throughput: %.4f frames/s (%d frames, %d ranks, %.2f s)\n",
+              n / std::max(seconds, 1e-9), n, ranks, seconds);
+  std::printf("map: %s (export it with `urbanmvs export %s`)\n", out.string().c_str(),
+              out.string().c_str());
+  return 0;
+}
+
+}  // namespace urbanmvs::distributed

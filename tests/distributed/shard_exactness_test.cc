@@ -1,0 +1,76 @@
+// The claim the shard plan rests on: PatchMatch over a shard's computed frames gives its owned
+// frames the same maps, bit for bit, as a run over the whole sequence, and a halo one frame shorter
+// than PatchMatchReach does not.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "urbanmvs/distributed/shard_plan.h"
+#include "urbanmvs/mvs/patch_match.h"
+#include "urbanmvs/refine/graph_refiner.h"
+#include "urbanmvs/sim/synthetic_street.h"
+
+namespace urbanmvs::distributed {
+namespace {
+
+mvs::PatchMatchOptions SmallSchedule() {
+  mvs::PatchMatchOptions o;
+  o.num_scales = 2;
+  o.num_geom_iterations = 1;
+  o.max_source_offset = 1;
+  o.num_sources = 2;
+  o.num_threads = 2;
+  return o;  // reach 1 * (2 * 1 + 1) = 3
+}
+
+Sequence Frames(const Sequence& s, int begin, int end) {
+  Sequence part;
+  part.frames.assign(s.frames.begin() + begin, s.frames.begin() + end);
+  return part;
+}
+
+std::vector<DepthNormalMaps> RunPatchMatch(const Sequence& frames) {
+  mvs::PatchMatch patch_match(SmallSchedule());
+  refine::RefinerOptions refine_options;
+  refine::GraphRefiner refiner(refine_options);
+  patch_match.SetRefiner(&refiner);
+  return patch_match.Run(frames);
+}
+
+bool SameBits(const ImageF& a, const ImageF& b) {
+  return a.SameShape(b) && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+TEST(ShardExactnessTest, OwnedFramesMatchTheWholeRunOnlyWithTheFullReach) {
+  sim::SyntheticStreetOptions street;
+  street.width = 96;
+  street.height = 48;
+  street.num_frames = 8;
+  const Sequence sequence = sim::GenerateStreet(street).sequence;
+  const int reach = PatchMatchReach(SmallSchedule());
+  ASSERT_EQ(reach, 3);
+  const std::vector<DepthNormalMaps> whole = RunPatchMatch(sequence);
+
+  // Rank 1 of 2 owns frames 4..7 and computes 1..7.
+  const Shard shard = PlanShards(8, 2, reach)[1];
+  ASSERT_EQ(shard.begin, 4);
+  ASSERT_EQ(shard.compute_begin, 1);
+  const std::vector<DepthNormalMaps> part =
+      RunPatchMatch(Frames(sequence, shard.compute_begin, shard.compute_end));
+  for (int f = shard.begin; f < shard.end; ++f) {
+    const DepthNormalMaps& a = whole[f];
+    const DepthNormalMaps& b = part[f - shard.compute_begin];
+    ASSERT_FALSE(a.empty());
+    EXPECT_TRUE(SameBits(a.depth, b.depth)) << "frame " << f;
+    EXPECT_TRUE(SameBits(a.normal, b.normal)) << "frame " << f;
+    EXPECT_TRUE(SameBits(a.cost, b.cost)) << "frame " << f;
+  }
+
+  // One frame short (computing 2..7): frame 4, at the edge of the reach, changes.
+  const std::vector<DepthNormalMaps> short_halo =
+      RunPatchMatch(Frames(sequence, shard.compute_begin + 1, shard.compute_end));
+  EXPECT_FALSE(SameBits(whole[4].depth, short_halo[4 - shard.compute_begin - 1].depth));
+}
+
+}  // namespace
+}  // namespace urbanmvs::distributed

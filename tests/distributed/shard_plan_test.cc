@@ -1,0 +1,118 @@
+#include "urbanmvs/distributed/shard_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <vector>
+
+namespace urbanmvs::distributed {
+namespace {
+
+TEST(PatchMatchReachTest, SourceOffsetTimesTheChainOfGeometricPassesPlusOne) {
+  mvs::PatchMatchOptions o;  // the paper's schedule: 3 levels, 2 geometric passes, sources within 6
+  EXPECT_EQ(PatchMatchReach(o), 6 * (3 * 2 + 1));
+  o.max_source_offset = 1;
+  o.num_scales = 2;
+  o.num_geom_iterations = 1;
+  EXPECT_EQ(PatchMatchReach(o), 3);
+  o.num_geom_iterations = 0;  // photometric only: the sources' images and the source selection
+  EXPECT_EQ(PatchMatchReach(o), 1);
+}
+
+TEST(PlanShardsTest, EveryFrameIsOwnedExactlyOnceInRankOrder) {
+  for (int n : {0, 1, 2, 7, 8, 9, 100, 10001}) {
+    for (int ranks : {1, 2, 3, 4, 8, 16}) {
+      const std::vector<Shard> shards = PlanShards(n, ranks, 5);
+      ASSERT_EQ(static_cast<int>(shards.size()), ranks);
+      std::vector<int> owners(n, 0);
+      int next = 0;
+      for (const Shard& s : shards) {
+        EXPECT_EQ(s.begin, next) << "n " << n << " ranks " << ranks << " rank " << s.rank;
+        next = s.end;
+        // Near-equal blocks: sizes differ by at most one frame.
+        EXPECT_LE(s.num_owned(), (n + ranks - 1) / ranks);
+        EXPECT_GE(s.num_owned(), n / ranks);
+        for (int f = s.begin; f < s.end; ++f) owners[f]++;
+      }
+      EXPECT_EQ(next, n);
+      for (int f = 0; f < n; ++f) EXPECT_EQ(owners[f], 1) << "frame " << f;
+    }
+  }
+}
+
+TEST(PlanShardsTest, ComputedFramesCoverTheReachOnBothSides) {
+  for (int reach : {0, 1, 3, 42}) {
+    const int n = 100;
+    for (const Shard& s : PlanShards(n, 4, reach)) {
+      EXPECT_EQ(s.compute_begin, std::max(0, s.begin - reach));
+      EXPECT_EQ(s.compute_end, std::min(n, s.end + reach));
+      // Every frame within `reach` of an owned frame is computed, and nothing farther.
+      for (int f = s.begin; f < s.end; ++f) {
+        EXPECT_LE(s.compute_begin, std::max(0, f - reach));
+        EXPECT_GE(s.compute_end, std::min(n, f + reach + 1));
+      }
+    }
+  }
+  // Concrete numbers: 8 frames, 2 ranks, reach 3 (the integration test's schedule).
+  const std::vector<Shard> two = PlanShards(8, 2, 3);
+  EXPECT_EQ(two[0].begin, 0);
+  EXPECT_EQ(two[0].end, 4);
+  EXPECT_EQ(two[0].compute_begin, 0);
+  EXPECT_EQ(two[0].compute_end, 7);
+  EXPECT_EQ(two[1].begin, 4);
+  EXPECT_EQ(two[1].end, 8);
+  EXPECT_EQ(two[1].compute_begin, 1);
+  EXPECT_EQ(two[1].compute_end, 8);
+}
+
+TEST(PlanShardsTest, MoreRanksThanFramesLeavesEmptyShards) {
+  const std::vector<Shard> shards = PlanShards(3, 5, 2);
+  int owned = 0, empty = 0;
+  for (const Shard& s : shards) {
+    owned += s.num_owned();
+    empty += s.empty();
+    if (s.empty()) {
+      EXPECT_EQ(s.num_computed(), 0);
+    }
+  }
+  EXPECT_EQ(owned, 3);
+  EXPECT_EQ(empty, 2);
+}
+
+TEST(PlanShardsTest, RejectsBadArguments) {
+  EXPECT_THROW(PlanShards(-1, 2, 0), std::invalid_argument);
+  EXPECT_THROW(PlanShards(10, 0, 0), std::invalid_argument);
+  EXPECT_THROW(PlanShards(10, 2, -1), std::invalid_argument);
+  EXPECT_THROW(TileOwner(0, 0, 0), std::invalid_argument);
+}
+
+TEST(TileOwnerTest, TotalDeterministicAndBalanced) {
+  for (int ranks : {1, 2, 3, 4, 7, 8}) {
+    std::vector<int> load(ranks, 0);
+    for (int x = -50; x < 50; ++x) {
+      for (int y = -50; y < 50; ++y) {
+        const int owner = TileOwner(x, y, ranks);
+        ASSERT_GE(owner, 0);
+        ASSERT_LT(owner, ranks);
+        ASSERT_EQ(owner, TileOwner(x, y, ranks));  // a pure function of the tile
+        load[owner]++;
+      }
+    }
+    // 10,000 tiles: every rank within 5% of its share.
+    for (int r = 0; r < ranks; ++r)
+      EXPECT_NEAR(load[r], 10000.0 / ranks, 500.0 / ranks + 50) << "rank " << r;
+  }
+  EXPECT_EQ(TileOwner(3, -2, 1), 0);
+  // Fixed across builds and machines (the hash is spelled out, not std::hash), so the ranks of a
+  // run on different machines agree: golden values.
+  EXPECT_EQ(TileOwner(0, 0, 4), 0);
+  EXPECT_EQ(TileOwner(1, 0, 4), 3);
+  EXPECT_EQ(TileOwner(2, 0, 4), 2);
+  EXPECT_EQ(TileOwner(3, 0, 4), 0);
+  EXPECT_EQ(TileOwner(-1, 5, 4), 3);
+  EXPECT_EQ(TileOwner(123, -77, 7), 6);
+  EXPECT_EQ(TileOwner(-3, -3, 2), 0);
+}
+
+}  // namespace
+}  // namespace urbanmvs::distributed
