@@ -7,8 +7,8 @@
 //
 // Without --dataset the built-in synthetic street (8 frames) is reconstructed. "frames/s" is the
 // launcher's own wall clock (planning, PatchMatch, fusion, exchange, merge; rank 0, after every
-// rank is done); "run s" also counts mpirun's start-up. --gpus G gives rank k the GPU k mod G
-// (CUDA_VISIBLE_DEVICES from OpenMPI's local rank), for --backend cuda on a host with G GPUs.
+// rank is done); "run s" also counts mpirun's start-up. --gpus G is passed to urbanmvs-mpi: the
+// k-th rank of a host uses GPU k mod G, for --backend cuda on a host with G GPUs.
 // Ranks beyond the cores are oversubscribed (--oversubscribe): on a CPU-only machine more ranks
 // than cores measure contention, not scaling. Runs as root (CI) are allowed.
 #include <algorithm>
@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
     setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
 
     std::string flags = " --backend " + backend + " --quiet";
+    if (gpus > 0) flags += " --gpus " + std::to_string(gpus);
     if (args.Has("config")) flags += " --config " + args.Get("config");
     if (args.Has("frames")) flags += " --frames " + args.Get("frames");
     const std::string dataset = args.Has("dataset") ? " " + args.Get("dataset") : "";
@@ -114,13 +115,8 @@ int main(int argc, char** argv) {
       for (int rep = 0; rep < reps; ++rep) {
         const fs::path out = work / ("np" + std::to_string(n));
         fs::remove_all(out);
-        std::string program = binary;
-        if (gpus > 0) {
-          program = "sh -c 'CUDA_VISIBLE_DEVICES=$((OMPI_COMM_WORLD_LOCAL_RANK % " +
-                    std::to_string(gpus) + ")) exec \"$0\" \"$@\"' " + binary;
-        }
         const std::string command = mpiexec + " --oversubscribe -np " + std::to_string(n) + " " +
-                                    program + dataset + " --out " + out.string() + flags;
+                                    binary + dataset + " --out " + out.string() + flags;
         const urbanmvs::Timer timer;
         int code = 0;
         const std::string output = Shell(command, &code);

@@ -1,7 +1,9 @@
 # Scale-out: the shard plan, tile ownership, the border-point format, the merge of shard maps, the
-# exactness of a shard's PatchMatch, and (with MPI) `mpirun -np 2 urbanmvs-mpi` against `reconstruct`.
+# spilled maps, the GPU of each rank, the exactness of a shard's PatchMatch, and (with MPI)
+# `mpirun -np 2` / `-np 1 urbanmvs-mpi` against `urbanmvs reconstruct`.
 urbanmvs_add_test(distributed_test
-  SOURCES shard_plan_test.cc point_exchange_test.cc map_merge_test.cc shard_exactness_test.cc
+  SOURCES shard_plan_test.cc point_exchange_test.cc map_merge_test.cc map_spill_test.cc
+          shard_exactness_test.cc
   DEPS urbanmvs::distributed urbanmvs::map urbanmvs::mvs urbanmvs::refine urbanmvs::sim TIMEOUT 600)
 
 if(TARGET urbanmvs-mpi AND TARGET urbanmvs-gpu)

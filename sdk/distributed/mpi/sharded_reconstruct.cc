@@ -1,7 +1,7 @@
 // The sharded pipeline (see shard_plan.h for why each piece is exact):
 //   1. every rank reads the cameras and poses of the whole range and plans the same shards;
-//   2. each rank runs PatchMatch (+ refiner) over its shard with the halo and keeps its owned
-//   frames;
+//   2. each rank runs PatchMatch (+ refiner) over its shard and halo, keeps its owned frames
+//      (ranks > 0 park them on disk, map_spill.h);
 //   3. fusion runs rank after rank: rank r restores the fusion state rank r - 1 sent, pushes its
 //      owned frames and sends the state on (the last rank finishes the sequence);
 //   4. fused points go to the ranks owning their tiles (one all-to-all); each owner inserts them in
@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -22,7 +23,9 @@
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
 #include "urbanmvs/core/timer.h"
+#include "urbanmvs/distributed/device_binding.h"
 #include "urbanmvs/distributed/map_merge.h"
+#include "urbanmvs/distributed/map_spill.h"
 #include "urbanmvs/distributed/point_exchange.h"
 #include "urbanmvs/distributed/shard_plan.h"
 #include "urbanmvs/fusion/streaming_fusion.h"
@@ -38,14 +41,17 @@ using cli::UsageError;
 
 const char kUsage[] =
     "usage: mpirun -np N urbanmvs-mpi [DATASET] --out MAP_DIR [--config FILE] [--frames A:B]\n"
-    "                                 [--backend cpu|cuda] [--seeds PROVIDER] [--quiet]\n"
+    "                                 [--backend cpu|cuda] [--gpus G] [--seeds PROVIDER] "
+    "[--quiet]\n"
     "\n"
     "`urbanmvs reconstruct` on N MPI ranks; the map equals the single-process one. Rank r owns a\n"
     "block of frames and runs PatchMatch on it plus the frames its maps depend on; fusion passes\n"
     "its state from rank to rank; every map tile is owned by one rank, which receives the points\n"
     "that fall in it and writes it. Rank 0 writes MAP_DIR's manifest (on several machines MAP_DIR\n"
     "must be on a shared file system). Export the map with `urbanmvs export MAP_DIR`.\n"
-    "Flags as for `urbanmvs reconstruct` (no --resume).\n";
+    "Flags as for `urbanmvs reconstruct` (no --resume), and\n"
+    "  --gpus G          G GPUs per host: the k-th rank of a host uses GPU k mod G (of those in\n"
+    "                    CUDA_VISIBLE_DEVICES, if set); without it every rank uses the first GPU\n";
 
 constexpr int kFusionStateTag = 1;
 
@@ -83,16 +89,6 @@ Sequence LoadShard(const cli::Args& args, cli::ReconstructSetup* setup, const Se
   return part;
 }
 
-// Keeps what fusion reads (depth, normal, cost): the owned maps of ranks > 0 wait for the fusion
-// state.
-DepthNormalMaps ForFusion(DepthNormalMaps&& maps) {
-  DepthNormalMaps kept;
-  kept.depth = std::move(maps.depth);
-  kept.normal = std::move(maps.normal);
-  kept.cost = std::move(maps.cost);
-  return kept;
-}
-
 struct RankReport {
   double patch_match_seconds = 0;
   double wait_seconds = 0;  // for the fusion state
@@ -100,17 +96,20 @@ struct RankReport {
   double exchange_seconds = 0;
   size_t points_fused = 0, points_sent_away = 0, points_received = 0;
   size_t tiles = 0;
+  std::string device = "-";  // CUDA_VISIBLE_DEVICES chosen with --gpus
 
   std::string Encode() const {
     return StrCat(patch_match_seconds, " ", wait_seconds, " ", fusion_seconds, " ",
                   exchange_seconds, " ", points_fused, " ", points_sent_away, " ", points_received,
-                  " ", tiles);
+                  " ", tiles, " ", device);
   }
   static RankReport Decode(const std::string& text) {
     RankReport r;
-    std::sscanf(text.c_str(), "%lf %lf %lf %lf %zu %zu %zu %zu", &r.patch_match_seconds,
+    char device[256] = "-";
+    std::sscanf(text.c_str(), "%lf %lf %lf %lf %zu %zu %zu %zu %255s", &r.patch_match_seconds,
                 &r.wait_seconds, &r.fusion_seconds, &r.exchange_seconds, &r.points_fused,
-                &r.points_sent_away, &r.points_received, &r.tiles);
+                &r.points_sent_away, &r.points_received, &r.tiles, device);
+    r.device = device;
     return r;
   }
 };
@@ -119,7 +118,8 @@ struct RankReport {
 
 int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
   const int rank = comm.rank(), ranks = comm.size();
-  const cli::Args args(argc, argv, {"out", "config", "frames", "backend", "seeds"}, {"quiet"});
+  const cli::Args args(argc, argv, {"out", "config", "frames", "backend", "seeds", "gpus"},
+                       {"quiet"});
   if (args.Help()) {
     if (rank == 0) std::cout << kUsage;
     return 0;
@@ -133,6 +133,14 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
     });
   }
   Timer total;
+  RankReport report;
+  if (args.Has("gpus")) {
+    // Before anything starts CUDA: the backend runs on the first visible device.
+    const char* visible = std::getenv("CUDA_VISIBLE_DEVICES");
+    report.device =
+        VisibleDeviceForRank(comm.local_rank(), args.GetInt("gpus", 0), visible ? visible : "");
+    setenv("CUDA_VISIBLE_DEVICES", report.device.c_str(), 1);
+  }
   cli::ReconstructSetup setup = cli::ReadReconstructSetup(args);
   const fs::path out = args.Get("out");
   if (rank == 0 && fs::exists(out / "manifest.txt")) {
@@ -140,8 +148,7 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
                      "the folder already holds a map; choose another folder");
   }
 
-  // --- Plan
-  // ----------------------------------------------------------------------------------------
+  // --- Plan -----------------------------------------------------------------------------------
   std::string source;
   const Sequence info = cli::LoadReconstructSequence(args, &setup, &source, /*load_images=*/false);
   const int n = info.size();
@@ -151,8 +158,7 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
   LogInfo(StrCat("urbanmvs-mpi: ", source, ", ", n, " frames on ", ranks,
                  " ranks, PatchMatch reach ", reach, " frames\n", DescribeShards(shards)));
 
-  // --- PatchMatch over the shard
-  // -------------------------------------------------------------------
+  // --- PatchMatch over the shard --------------------------------------------------------------
   const Sequence part = LoadShard(args, &setup, info, shard);
   const map::MapFrame map_frame = map::LocalMapFrame(setup.map.world_up);
   const fs::path shard_dir = out / "shards" / StrCat("rank_", rank);
@@ -161,9 +167,11 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
     return tile_map.TileOf(map_frame.T_map_world * p.cast<double>());
   });
   fusion::StreamingFusion fusion(setup.fusion);
-  RankReport report;
-  std::vector<std::pair<int, DepthNormalMaps>>
-      pending;  // owned frames waiting for the fusion state
+  // Ranks > 0 park their owned frames' maps on disk until the fusion state arrives.
+  const fs::path spill_dir = out / "shards" / StrCat("pending_rank_", rank);
+  std::unique_ptr<MapSpill> spill;
+  if (rank > 0) spill = std::make_unique<MapSpill>(spill_dir.string());
+  std::vector<int> pending;
   auto fuse = [&](int frame, DepthNormalMaps&& maps) {
     const Timer timer;
     for (fusion::FusedBatch& b :
@@ -188,12 +196,13 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
         [&](int i, DepthNormalMaps&& maps) {
           const int frame = shard.compute_begin + i;
           progress.Advance();
-          if (frame < shard.begin || frame >= shard.end)
-            return;  // a halo frame: computed for others
+          // A halo frame: computed for the owned frames' sake only.
+          if (frame < shard.begin || frame >= shard.end) return;
           if (rank == 0) {
             fuse(frame, std::move(maps));  // rank 0 starts the fusion: no state to wait for
           } else {
-            pending.emplace_back(frame, ForFusion(std::move(maps)));
+            spill->Put(frame, maps);
+            pending.push_back(frame);
           }
         },
         setup.provider->name() == "none" ? nullptr : seeds);
@@ -201,14 +210,15 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
   }
   report.patch_match_seconds = patch_match.stats().total;
 
-  // --- Fusion, rank after rank
-  // ---------------------------------------------------------------------
+  // --- Fusion, rank after rank ----------------------------------------------------------------
   if (rank > 0) {
     const Timer wait;
     fusion.RestoreState(comm.Receive(rank - 1, kFusionStateTag));
     report.wait_seconds = wait.Seconds();
-    for (auto& [frame, maps] : pending) fuse(frame, std::move(maps));
+    for (const int frame : pending) fuse(frame, spill->Take(frame));
     pending.clear();
+    std::error_code ec;
+    fs::remove(spill_dir, ec);
   }
   if (rank + 1 < ranks) {
     comm.Send(rank + 1, kFusionStateTag, fusion.SaveState());
@@ -222,8 +232,7 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
   }
   if (rank == 0) LogInfo("urbanmvs-mpi: fusion done on every rank; exchanging border points");
 
-  // --- Border points to the tile owners
-  // ------------------------------------------------------------
+  // --- Border points to the tile owners -------------------------------------------------------
   const Timer exchange;
   std::vector<std::string> outgoing(ranks);
   for (int r = 0; r < ranks; ++r) {
@@ -245,8 +254,7 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
   report.tiles = tile_map.Tiles().size();
   report.exchange_seconds = exchange.Seconds();
 
-  // --- One map
-  // ---------------------------------------------------------------------------------------
+  // --- One map --------------------------------------------------------------------------------
   const std::vector<std::string> reports = comm.AllGather(report.Encode());
   if (rank != 0) return 0;
   std::vector<std::string> shard_dirs;
@@ -254,21 +262,21 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
     shard_dirs.push_back((out / "shards" / StrCat("rank_", r)).string());
   const MergeStats merged = MergeShardMaps(out.string(), shard_dirs, n);
   std::error_code ec;
-  fs::remove(out / "shards", ec);
+  fs::remove_all(out / "shards", ec);
   const double seconds = total.Seconds();
 
-  std::printf("%-5s %-13s %-13s %11s %9s %9s %9s %11s %11s %6s\n", "rank", "owned", "computed",
-              "PatchMatch", "wait", "fusion", "exchange", "fused pts", "sent away", "tiles");
+  std::printf("%-5s %-13s %-13s %11s %9s %9s %9s %11s %11s %6s %4s\n", "rank", "owned", "computed",
+              "PatchMatch", "wait", "fusion", "exchange", "fused pts", "sent away", "tiles", "GPU");
   size_t fused_points = 0;
   for (int r = 0; r < ranks; ++r) {
     const RankReport rr = RankReport::Decode(reports[r]);
     const Shard& s = shards[r];
     fused_points += rr.points_fused;
-    std::printf("%-5d %-13s %-13s %10.2fs %8.2fs %8.2fs %8.2fs %11zu %11zu %6zu\n", r,
+    std::printf("%-5d %-13s %-13s %10.2fs %8.2fs %8.2fs %8.2fs %11zu %11zu %6zu %4s\n", r,
                 s.empty() ? "-" : StrCat(s.begin, "..", s.end - 1).c_str(),
                 s.empty() ? "-" : StrCat(s.compute_begin, "..", s.compute_end - 1).c_str(),
                 rr.patch_match_seconds, rr.wait_seconds, rr.fusion_seconds, rr.exchange_seconds,
-                rr.points_fused, rr.points_sent_away, rr.tiles);
+                rr.points_fused, rr.points_sent_away, rr.tiles, rr.device.c_str());
   }
   std::printf(
       "reconstructed %s on %d ranks: %d frames, %zu fused points, %lld map voxels in %d tiles\n",

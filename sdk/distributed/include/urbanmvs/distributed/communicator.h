@@ -15,6 +15,8 @@ class Communicator {
 
   virtual int rank() const = 0;
   virtual int size() const = 0;
+  // This rank's index among the ranks on its host (0 .. ranks per host - 1).
+  virtual int local_rank() const = 0;
 
   // Point to point, blocking; messages between two ranks with the same tag arrive in order.
   virtual void Send(int destination, int tag, const std::string& bytes) = 0;
