@@ -138,7 +138,7 @@ calib:
   min_view_cosine: 0.05      # planes seen more edge-on are dropped
   occlusion_radius: 3        # pixels
   occlusion_tolerance: 0.2   # fraction of the depth a nearer point must be to hide one
-  image_level: 0             # images halved this many times (0 = full resolution), [0, 4]
+  image_level: 1             # images halved this many times (0 = full resolution), [0, 4]
   num_scales: 3              # blur scales solved coarse to fine, [1, 6]
   blur_sigma: 0.5            # pixels: blur of the finest scale (doubles per scale)
   patch_spacing: 1.5         # pixels: grid step of the 3 x 3 patch

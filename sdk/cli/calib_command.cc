@@ -19,10 +19,12 @@ namespace urbanmvs::cli {
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180;
-// Default --max-score: 1 - mean correlation above which `check` fails. Measured (default options
-// but image_level 1): KITTI odometry 04 scores 0.14 with KITTI's extrinsic and 0.20-0.32 with it
-// perturbed by 1 degree / 5 cm; the synthetic street 0.155 true, 0.39-0.48 off by 2 degrees /
-// 10 cm (tests/calib/lidar_camera_*_test.cc). Other cameras and scenes may need their own value.
+// Default --max-score: 1 - mean correlation above which `check` fails. Measured with the default
+// options on KITTI odometry 04 (all 51 frames): 0.148 with KITTI's extrinsic; rotated by 1 degree
+// about the camera's x axis (pitch) 0.293, about z (roll) 0.203, about y (yaw) with 5 cm along x
+// 0.172, 10 cm along x alone 0.151. So the check refuses a pitch or roll error of a degree, but yaw
+// and translation errors of that size only show up in `refine-lidar`. The synthetic street: 0.155
+// true, 0.39-0.48 off by 2 degrees / 10 cm. Other cameras and scenes may need their own value.
 constexpr double kDefaultMaxScore = 0.2;
 // `check` exits with this when the score is above --max-score (1 and 2 are errors and usage).
 constexpr int kCheckFailed = 3;
@@ -43,7 +45,8 @@ const char kUsage[] =
     "  check          prints the score of the dataset's extrinsic: 1 - the mean correlation of "
     "the\n"
     "                 images at the LiDAR points (0 = perfect); exits with 3 if it is above\n"
-    "                 --max-score.\n"
+    "                 --max-score. On KITTI it refuses a pitch or roll error of 1 degree;\n"
+    "                 yaw and translation errors of that size need refine-lidar to show.\n"
     "\n"
     "  --out RIG.yaml   rig YAML to write (refine-lidar; default: print the correction only)\n"
     "  --max-score X    check: largest accepted score, in [0, 2] (default 0.2)\n"

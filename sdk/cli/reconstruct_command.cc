@@ -133,11 +133,14 @@ int RunReconstruct(int argc, char** argv) {
   std::printf("reconstructed %s: %d frames (%d skipped), %zu fused points, %zu map voxels in %zu tiles\n",
               source.c_str(), st.frames, st.skipped_frames, points,
               static_cast<size_t>(tile_map.stats().voxels), tile_map.Tiles().size());
-  std::printf("time per frame: PatchMatch %.1f ms (refine %.1f ms), fusion %.1f ms; input %.1f s, "
-              "export %.1f s, total %.1f s\n",
-              1e3 * (st.total - st.refine) / frames_done, 1e3 * st.refine / frames_done,
-              1e3 * fusion.stats().seconds / frames_done, input_seconds, export_seconds,
-              total.Seconds());
+  // Stage times are summed over frames that run concurrently (CUDA streams), so the refiner's part is
+  // given as its share of the stage time, not subtracted from the wall clock.
+  const double stage_seconds =
+      st.load + st.initialize + st.photometric + st.planar + st.geometric + st.refine + st.output;
+  std::printf("time per frame: PatchMatch %.1f ms (refiner %.0f%% of the stage time), fusion %.1f ms; "
+              "input %.1f s, export %.1f s, total %.1f s\n",
+              1e3 * st.total / frames_done, stage_seconds > 0 ? 100 * st.refine / stage_seconds : 0.0,
+              1e3 * fusion.stats().seconds / frames_done, input_seconds, export_seconds, total.Seconds());
   std::printf("map: %s (export: %s, %zu files)\n", out.string().c_str(), (out / "export").string().c_str(),
               exported_files);
   return 0;

@@ -56,7 +56,8 @@ TEST(LidarCameraSynthetic, RecoversTwoDegreesTenCentimetres) {
   const Sequence& seq = Street().sequence;
   const Pose truth = seq.T_camera_lidar;
   std::mt19937_64 rng(7);
-  const LidarCameraOptions options;
+  LidarCameraOptions options;
+  options.image_level = 0;  // the 640 x 192 street at full resolution
   std::vector<Eigen::Matrix<double, 6, 1>> errors;
   for (int trial = 0; trial < kTrials; ++trial) {
     const Pose start = testing::Perturb(truth, 2 * kDegree, 0.10, &rng);
@@ -79,7 +80,8 @@ TEST(LidarCameraSynthetic, RecoversTwoDegreesTenCentimetres) {
 // The check score (1 - correlation) of the true extrinsic against perturbed ones.
 TEST(LidarCameraSynthetic, CheckScoreSeparatesTrueFromPerturbed) {
   const Sequence& seq = Street().sequence;
-  const LidarCameraOptions options;
+  LidarCameraOptions options;
+  options.image_level = 0;  // the 640 x 192 street at full resolution
   const double truth = 1 - ScoreLidarCamera(seq, seq.T_camera_lidar, options).correlation;
   std::mt19937_64 rng(9);
   double best_perturbed = 2;

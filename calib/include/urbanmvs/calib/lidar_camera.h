@@ -81,8 +81,10 @@ struct LidarCameraOptions {
 
   // ---- Images ---------------------------------------------------------------------------------
   // The images are used at the resolution halved image_level times (0 = full), in [0, 4]. Pixel
-  // sizes of the options are given at full resolution and scaled.
-  int image_level = 0;
+  // sizes of the options are given at full resolution and scaled. 1 suits KITTI-sized images
+  // (1226 x 370 -> 613 x 185, the tested setting; `calib check`'s default --max-score is measured
+  // there).
+  int image_level = 1;
   // Scales solved coarse to fine, in [1, 6]: scale l blurs the images by blur_sigma * 2^l pixels
   // (finest: blur_sigma, in [0, 5]) and spaces the patch by patch_spacing * 2^l. Blur widens the
   // basin of the photometric cost without shrinking the images: what the extrinsic changes is the
