@@ -25,8 +25,7 @@ urbanmvs_add_library(sensors
 
 # OpenCV. The GPU machines run another distribution without OpenCV, so by default its static archives are
 # linked (with the reference LAPACK/BLAS and the Fortran runtime they need). What stays shared is libtbb and
-# libGLX (no static archives exist): the targets urbanmvs_runtime_libs and urbanmvs_seed_study_runtime_libs copy
-# every shared library the executable needs beyond glibc and libstdc++, to carry along with LD_LIBRARY_PATH (see
+# libGLX (no static archives exist): ../shared/tools/bundle-for-device packs them with the executables (see
 # sensors/README.md, "Running on another machine").
 option(URBANMVS_SENSORS_STATIC_OPENCV "Link OpenCV (and LAPACK/BLAS) statically into sensors where the archives exist" ON)
 set(sensors_opencv_modules calib3d video features2d flann imgproc core)
@@ -77,31 +76,3 @@ if(URBANMVS_SENSORS_STATIC_OPENCV)
 endif()
 target_link_libraries(urbanmvs_sensors PRIVATE ${sensors_opencv_libs})
 target_include_directories(urbanmvs_sensors SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-
-# urbanmvs-seed-study: the seed-study command as a program that links no PCL (the `urbanmvs` executable carries
-# every command's libraries), for machines that lack them.
-if(TARGET urbanmvs_cli_args)
-  add_executable(urbanmvs_seed_study tools/seed_study_main.cc ${PROJECT_SOURCE_DIR}/sdk/cli/seed_study_command.cc)
-  set_target_properties(urbanmvs_seed_study PROPERTIES OUTPUT_NAME urbanmvs-seed-study)
-  target_link_libraries(urbanmvs_seed_study PRIVATE urbanmvs_cli_args urbanmvs::sensors urbanmvs::io
-    urbanmvs::mvs)
-  urbanmvs_set_warnings(urbanmvs_seed_study)
-  install(TARGETS urbanmvs_seed_study RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()
-
-# The shared libraries an executable needs beyond the C/C++ runtime, copied into <build>/runtime_libs[_seed_study]
-# (plain files named by soname) to carry along with LD_LIBRARY_PATH.
-function(urbanmvs_runtime_libs_target name executable destination)
-  add_custom_target(${name}
-    COMMAND ${CMAKE_COMMAND} -DEXECUTABLE=$<TARGET_FILE:${executable}> -DDESTINATION=${destination}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CopyRuntimeLibs.cmake
-    DEPENDS ${executable}
-    COMMENT "Copying the shared libraries of ${executable} into ${destination}")
-endfunction()
-if(TARGET urbanmvs)
-  urbanmvs_runtime_libs_target(urbanmvs_runtime_libs urbanmvs ${CMAKE_BINARY_DIR}/runtime_libs)
-endif()
-if(TARGET urbanmvs_seed_study)
-  urbanmvs_runtime_libs_target(urbanmvs_seed_study_runtime_libs urbanmvs_seed_study
-    ${CMAKE_BINARY_DIR}/runtime_libs_seed_study)
-endif()
