@@ -61,12 +61,13 @@ class MpiReconstructTest : public ::testing::Test {
         new Result(Shell(std::string(URBANMVS_CLI_BIN) + " simulate " + *street_ +
                          " --frames 12 --width 192 --height 64 --supersampling 1 --keypoints 0"
                          " --no-right --no-lidar"));
-    // A small schedule (PatchMatch reach 1 * (2 * 1 + 1) = 3 frames, so with 2 ranks each computes
-    // a real halo: rank 0 frames 0..8, rank 1 frames 3..11) and one thread per process.
+    // A small schedule (sources within 3 frames: the bound on the halo is 3 * (2 * 1 + 1) = 9,
+    // the street's sources i +- 1 need 3, so each rank computes a real halo: rank 0 frames 0..8,
+    // rank 1 frames 3..11) and one thread per process.
     config_ = new std::string((fs::path(*dir_) / "small.yaml").string());
     std::ofstream(*config_)
         << "patch_match:\n  num_scales: 2\n  num_photo_iterations: 2\n  num_planar_iterations: 1\n"
-           "  num_geom_iterations: 1\n  max_source_offset: 1\n  num_sources: 2\n  num_threads: 1\n"
+           "  num_geom_iterations: 1\n  max_source_offset: 3\n  num_sources: 2\n  num_threads: 1\n"
            "refine:\n  num_iterations: 10\n  window_size: 5\n  max_neighbors: 8\n  num_threads: 1\n"
            "fusion:\n  num_threads: 1\n  max_relative_depth: 0.03\n  max_normal_angle_deg: 20\n";
   }
@@ -123,6 +124,8 @@ TEST_F(MpiReconstructTest, TwoRanksAndOneRankGiveTheSingleProcessMap) {
   const Result two = Shell(Mpirun(2) + street + Flags(Out("two")));
   ASSERT_EQ(two.exit_code, 0) << two.output;
   EXPECT_NE(two.output.find("on 2 ranks: 12 frames"), std::string::npos) << two.output;
+  EXPECT_NE(two.output.find("0..5          0..8"), std::string::npos) << two.output;
+  EXPECT_NE(two.output.find("6..11         3..11"), std::string::npos) << two.output;
   EXPECT_NE(two.output.find("throughput: "), std::string::npos) << two.output;
   const Result one = Shell(Mpirun(1) + street + Flags(Out("one")));
   ASSERT_EQ(one.exit_code, 0) << one.output;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -84,6 +85,92 @@ TEST(PlanShardsTest, RejectsBadArguments) {
   EXPECT_THROW(PlanShards(10, 0, 0), std::invalid_argument);
   EXPECT_THROW(PlanShards(10, 2, -1), std::invalid_argument);
   EXPECT_THROW(TileOwner(0, 0, 0), std::invalid_argument);
+}
+
+// A straight drive, 1 m per frame, with the car standing still at frames `stop_begin` ..
+// `stop_end` (inclusive).
+std::vector<Pose> Drive(int n, int stop_begin = -1, int stop_end = -1) {
+  std::vector<Pose> poses;
+  double z = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!(i > stop_begin && i <= stop_end)) z += 1.0;
+    Pose p = Pose::Identity();
+    p.translation() = Eigen::Vector3d(0, 0, z);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+TEST(PlanShardsFromDependenciesTest, NearestSourcesNeedAThirdOfTheBound) {
+  mvs::PatchMatchOptions o;  // K = 4 sources within 6 frames: i +- 1, i +- 2 on a steady drive
+  const std::vector<FrameDependency> deps = PatchMatchDependencies(Drive(400), o);
+  EXPECT_EQ(deps[100].sources, (std::vector<int>{99, 101, 98, 102}));
+  EXPECT_EQ(deps[100].search_radius, 2);
+  EXPECT_EQ(deps[0].sources, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(deps[0].search_radius, 4);
+  const std::vector<Shard> tight = PlanShards(deps, 4, PatchMatchChain(o));
+  const std::vector<Shard> bound = PlanShards(400, 4, PatchMatchReach(o));
+  // 6 links of 2 frames, then the search radius 2 of the last frames: 14 instead of 42.
+  for (int r = 1; r < 4; ++r) EXPECT_EQ(tight[r].begin - tight[r].compute_begin, 14) << r;
+  for (int r = 0; r < 3; ++r) EXPECT_EQ(tight[r].compute_end - tight[r].end, 14) << r;
+  for (int r = 0; r < 4; ++r) {
+    EXPECT_EQ(tight[r].begin, bound[r].begin);
+    EXPECT_EQ(tight[r].end, bound[r].end);
+    EXPECT_GE(tight[r].compute_begin, bound[r].compute_begin);
+    EXPECT_LE(tight[r].compute_end, bound[r].compute_end);
+  }
+  // With one source within one frame the dependencies give exactly the bound.
+  o.num_sources = 2;
+  o.max_source_offset = 1;
+  o.num_scales = 2;
+  o.num_geom_iterations = 1;
+  const std::vector<Shard> a = PlanShards(PatchMatchDependencies(Drive(50), o), 3, 2);
+  const std::vector<Shard> b = PlanShards(50, 3, PatchMatchReach(o));
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_EQ(a[r].compute_begin, b[r].compute_begin) << r;
+    EXPECT_EQ(a[r].compute_end, b[r].compute_end) << r;
+  }
+}
+
+TEST(PlanShardsFromDependenciesTest, ComputedFramesHoldEveryFrameTheOwnedOnesRead) {
+  // A stop makes frames reach farther for sources with a usable baseline.
+  mvs::PatchMatchOptions o;
+  const int n = 120;
+  const std::vector<FrameDependency> deps = PatchMatchDependencies(Drive(n, 55, 60), o);
+  EXPECT_GT(deps[58].search_radius, 2);
+  const int chain = PatchMatchChain(o);
+  for (int ranks : {1, 2, 3, 5, 8}) {
+    for (const Shard& s : PlanShards(deps, ranks, chain)) {
+      // Brute force: the frames whose maps the owned ones read through `chain` links, then
+      // their sources and search windows.
+      std::set<int> read;
+      for (int f = s.begin; f < s.end; ++f) read.insert(f);
+      for (int link = 0; link < chain; ++link) {
+        std::set<int> next = read;
+        for (int f : read) next.insert(deps[f].sources.begin(), deps[f].sources.end());
+        read = next;
+      }
+      for (int f : read) {
+        ASSERT_GE(f, s.compute_begin);
+        ASSERT_LT(f, s.compute_end);
+        for (int src : deps[f].sources) {
+          ASSERT_GE(src, s.compute_begin);
+          ASSERT_LT(src, s.compute_end);
+        }
+        EXPECT_LE(s.compute_begin, std::max(0, f - deps[f].search_radius));
+        EXPECT_GE(s.compute_end, std::min(n, f + deps[f].search_radius + 1));
+      }
+    }
+  }
+}
+
+TEST(PlanShardsFromDependenciesTest, RejectsBadDependencies) {
+  std::vector<FrameDependency> deps(3);
+  deps[1].sources = {0, 3};
+  EXPECT_THROW(PlanShards(deps, 2, 1), std::invalid_argument);
+  deps[1].sources = {0, 2};
+  EXPECT_THROW(PlanShards(deps, 2, -1), std::invalid_argument);
+  EXPECT_EQ(PlanShards(deps, 2, 1)[1].compute_begin, 0);
 }
 
 TEST(TileOwnerTest, TotalDeterministicAndBalanced) {

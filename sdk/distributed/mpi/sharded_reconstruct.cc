@@ -152,11 +152,21 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
   std::string source;
   const Sequence info = cli::LoadReconstructSequence(args, &setup, &source, /*load_images=*/false);
   const int n = info.size();
+  // The halo the selected sources truly need (all ranks select the same sources from the same
+  // poses), usually well inside the bound PatchMatchReach.
+  std::vector<Pose> poses;
+  for (const Frame& f : info.frames) poses.push_back(f.T_world_camera);
+  const std::vector<Shard> shards = PlanShards(PatchMatchDependencies(poses, setup.patch_match),
+                                               ranks, PatchMatchChain(setup.patch_match));
+  int halo = 0;
+  for (const Shard& s : shards) {
+    halo = std::max({halo, s.begin - s.compute_begin, s.compute_end - s.end});
+  }
   const int reach = PatchMatchReach(setup.patch_match);
-  const std::vector<Shard> shards = PlanShards(n, ranks, reach);
   const Shard& shard = shards[rank];
   LogInfo(StrCat("urbanmvs-mpi: ", source, ", ", n, " frames on ", ranks,
-                 " ranks, PatchMatch reach ", reach, " frames\n", DescribeShards(shards)));
+                 " ranks; PatchMatch halo ", halo, " frames (bound ", reach, ")\n",
+                 DescribeShards(shards)));
 
   // --- PatchMatch over the shard --------------------------------------------------------------
   const Sequence part = LoadShard(args, &setup, info, shard);

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "urbanmvs/core/log.h"
+#include "urbanmvs/mvs/source_views.h"
 
 namespace urbanmvs::distributed {
 
@@ -12,6 +14,72 @@ int PatchMatchReach(const mvs::PatchMatchOptions& options) {
   const int chain =
       options.num_geom_iterations > 0 ? options.num_scales * options.num_geom_iterations : 0;
   return options.max_source_offset * (chain + 1);
+}
+
+int PatchMatchChain(const mvs::PatchMatchOptions& options) {
+  return options.num_geom_iterations > 0 ? options.num_scales * options.num_geom_iterations : 0;
+}
+
+std::vector<FrameDependency> PatchMatchDependencies(const std::vector<Pose>& poses,
+                                                    const mvs::PatchMatchOptions& options) {
+  const std::vector<mvs::SourceSelection> selection = mvs::SelectSourceViews(poses, options);
+  std::vector<FrameDependency> out(selection.size());
+  for (size_t i = 0; i < selection.size(); ++i) {
+    out[i].sources = selection[i].sources;
+    // The search stops at the candidate that completes the sources; short of them it saw every
+    // frame within max_source_offset.
+    const std::vector<int>& s = selection[i].sources;
+    out[i].search_radius = static_cast<int>(s.size()) >= options.num_sources
+                               ? std::abs(s.back() - static_cast<int>(i))
+                               : options.max_source_offset;
+  }
+  return out;
+}
+
+std::vector<Shard> PlanShards(const std::vector<FrameDependency>& dependencies, int num_ranks,
+                              int chain) {
+  if (chain < 0) {
+    throw std::invalid_argument(StrCat("PlanShards: chain is ", chain, ", must be >= 0"));
+  }
+  const int n = static_cast<int>(dependencies.size());
+  for (int i = 0; i < n; ++i) {
+    for (int s : dependencies[i].sources) {
+      if (s < 0 || s >= n) {
+        throw std::invalid_argument(
+            StrCat("PlanShards: source ", s, " of frame ", i, " is outside the ", n, " frames"));
+      }
+    }
+  }
+  std::vector<Shard> shards = PlanShards(n, num_ranks, 0);
+  for (Shard& shard : shards) {
+    if (shard.empty()) continue;
+    // [lo, hi]: the hull of the frames whose maps the owned ones read, link by link.
+    int lo = shard.begin, hi = shard.end - 1;
+    for (int link = 0; link < chain; ++link) {
+      int new_lo = lo, new_hi = hi;
+      for (int f = lo; f <= hi; ++f) {
+        for (int s : dependencies[f].sources) {
+          new_lo = std::min(new_lo, s);
+          new_hi = std::max(new_hi, s);
+        }
+      }
+      if (new_lo == lo && new_hi == hi) break;
+      lo = new_lo;
+      hi = new_hi;
+    }
+    int begin = lo, end = hi + 1;
+    for (int f = lo; f <= hi; ++f) {
+      begin = std::min(begin, std::max(0, f - dependencies[f].search_radius));
+      end = std::max(end, std::min(n, f + dependencies[f].search_radius + 1));
+      for (int s : dependencies[f].sources) {
+        begin = std::min(begin, s);
+        end = std::max(end, s + 1);
+      }
+    }
+    shard.compute_begin = begin;
+    shard.compute_end = end;
+  }
+  return shards;
 }
 
 std::vector<Shard> PlanShards(int num_frames, int num_ranks, int reach) {

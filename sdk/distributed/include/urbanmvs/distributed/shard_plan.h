@@ -3,10 +3,12 @@
 //
 // Frames. Rank r owns a contiguous block [begin, end) of the sequence (near-equal blocks in rank
 // order) and runs PatchMatch over a wider block [compute_begin, compute_end): the owned frames plus
-// `reach` frames on each side, so that every owned frame's depth and normal maps equal those of a
-// run over the whole sequence (PatchMatch draws its random numbers by frame number, so a frame's
-// maps depend only on the frames it reads, see PatchMatchReach). Frames outside the owned block are
-// computed and discarded.
+// a halo on each side, so that every owned frame's depth and normal maps equal those of a run over
+// the whole sequence (PatchMatch draws its random numbers by frame number, so a frame's maps depend
+// only on the frames it reads). The halo is either the bound PatchMatchReach, from the options
+// alone, or the frames the sources PatchMatch will select truly reach (PatchMatchDependencies, from
+// the poses; usually far fewer: sources are the nearest frames, i +- 1, i +- 2, unless the car
+// stops). Frames outside the owned block are computed and discarded.
 //
 // Fusion needs no halo: its state (the window's maps and used-pixel masks, fusion::StreamingFusion
 // SaveState) travels from rank r to rank r + 1 once rank r has pushed its last owned frame, and
@@ -23,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "urbanmvs/core/pose.h"
 #include "urbanmvs/mvs/patch_match_options.h"
 
 namespace urbanmvs::distributed {
@@ -37,11 +40,29 @@ namespace urbanmvs::distributed {
 // geometric passes it is max_source_offset.
 int PatchMatchReach(const mvs::PatchMatchOptions& options);
 
+// The longest chain of frames reading each other's maps: one link per geometric stage,
+// num_scales * num_geom_iterations.
+int PatchMatchChain(const mvs::PatchMatchOptions& options);
+
+// What PatchMatch reads for one frame of a sequence.
+struct FrameDependency {
+  std::vector<int> sources;  // the frames whose maps and images it reads (positions)
+  // The source search looked at frames within this distance: the selection is the same in any
+  // block of frames that holds them (the distance of the last source when all num_sources were
+  // found, else max_source_offset).
+  int search_radius = 0;
+};
+
+// The dependencies of every frame, from the source selection PatchMatch makes on these poses
+// (mvs::SelectSourceViews over the whole sequence).
+std::vector<FrameDependency> PatchMatchDependencies(const std::vector<Pose>& poses,
+                                                    const mvs::PatchMatchOptions& options);
+
 struct Shard {
   int rank = 0;
   int begin = 0, end = 0;  // owned frames [begin, end), positions in the sequence
-  int compute_begin = 0,
-      compute_end = 0;  // frames PatchMatch runs on, a superset of the owned ones
+  // Frames PatchMatch runs on, a superset of the owned ones.
+  int compute_begin = 0, compute_end = 0;
 
   int num_owned() const { return end - begin; }
   int num_computed() const { return compute_end - compute_begin; }
@@ -51,6 +72,14 @@ struct Shard {
 // One shard per rank, in rank order. Ranks beyond the number of frames get an empty shard (they
 // still own tiles). Throws std::invalid_argument for num_frames < 0, num_ranks < 1 or reach < 0.
 std::vector<Shard> PlanShards(int num_frames, int num_ranks, int reach);
+
+// The same blocks of owned frames, with the halo the dependencies need: starting from the owned
+// block, `chain` times the block grows to hold the sources of its frames (each link reads the
+// sources' maps of the stage before), and finally to hold every frame within the search radius of
+// its frames (their source selection and the sources' images). Throws std::invalid_argument for
+// num_ranks < 1, chain < 0 or a source outside the sequence.
+std::vector<Shard> PlanShards(const std::vector<FrameDependency>& dependencies, int num_ranks,
+                              int chain);
 
 // The rank that owns tile (x, y): deterministic (the same on every rank and in every run), total
 // (every tile has an owner in [0, num_ranks)) and spread evenly. Throws std::invalid_argument for
