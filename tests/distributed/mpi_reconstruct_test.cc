@@ -172,6 +172,20 @@ TEST_F(MpiReconstructTest, AFailingRankStopsTheRunNamingTheRankAndTheProblem) {
   EXPECT_NE(missing.output.find(" of 2: error:"), std::string::npos) << missing.output;
   EXPECT_NE(missing.output.find("no_such_dataset"), std::string::npos) << missing.output;
 
+  // Only rank 1 reads frame 11 (rank 0 computes frames 0..8): a truncated image stops the run
+  // while rank 0 waits in the exchange.
+  ASSERT_EQ(simulate_->exit_code, 0) << simulate_->output;
+  const fs::path broken = fs::path(*dir_) / "broken_street";
+  fs::copy(*street_, broken, fs::copy_options::recursive);
+  fs::resize_file(broken / "image_2" / "000011.png", 100);
+  const Result corrupt = Shell(Mpirun(2) + " " + broken.string() + Flags(Out("corrupt")));
+  EXPECT_NE(corrupt.exit_code, 0);
+  EXPECT_NE(corrupt.output.find("urbanmvs-mpi: rank 1 of 2: error:"), std::string::npos)
+      << corrupt.output;
+  EXPECT_NE(corrupt.output.find("000011.png"), std::string::npos) << corrupt.output;
+  EXPECT_EQ(corrupt.output.find("rank 0 of 2: error"), std::string::npos) << corrupt.output;
+  EXPECT_FALSE(fs::exists(fs::path(Out("corrupt")) / "manifest.txt"));
+
   const Result usage = Shell(Mpirun(1) + " --out");
   EXPECT_NE(usage.exit_code, 0);
   EXPECT_NE(usage.output.find("urbanmvs-mpi: rank 0 of 1:"), std::string::npos) << usage.output;
