@@ -78,6 +78,14 @@ TEST(PlanShardsTest, MoreRanksThanFramesLeavesEmptyShards) {
   }
   EXPECT_EQ(owned, 3);
   EXPECT_EQ(empty, 2);
+  EXPECT_EQ(shards[0].num_owned(), 1);  // the first ranks get the frames
+  EXPECT_TRUE(shards[4].empty());
+  // 10 frames on 4 ranks: 3, 3, 2, 2.
+  const std::vector<Shard> four = PlanShards(10, 4, 0);
+  EXPECT_EQ(four[0].num_owned(), 3);
+  EXPECT_EQ(four[1].num_owned(), 3);
+  EXPECT_EQ(four[2].num_owned(), 2);
+  EXPECT_EQ(four[3].begin, 8);
 }
 
 TEST(PlanShardsTest, RejectsBadArguments) {
@@ -170,7 +178,7 @@ TEST(PlanShardsFromDependenciesTest, RejectsBadDependencies) {
   EXPECT_THROW(PlanShards(deps, 2, 1), std::invalid_argument);
   deps[1].sources = {0, 2};
   EXPECT_THROW(PlanShards(deps, 2, -1), std::invalid_argument);
-  EXPECT_EQ(PlanShards(deps, 2, 1)[1].compute_begin, 0);
+  EXPECT_EQ(PlanShards(deps, 2, 1)[0].compute_end, 3);  // frame 1 of rank 0 reads frame 2
 }
 
 TEST(TileOwnerTest, TotalDeterministicAndBalanced) {

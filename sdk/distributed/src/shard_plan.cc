@@ -94,8 +94,10 @@ std::vector<Shard> PlanShards(int num_frames, int num_ranks, int reach) {
     Shard& s = shards[r];
     s.rank = r;
     // Near-equal blocks: the first (num_frames % num_ranks) ranks get one frame more.
-    s.begin = static_cast<int>(static_cast<int64_t>(num_frames) * r / num_ranks);
-    s.end = static_cast<int>(static_cast<int64_t>(num_frames) * (r + 1) / num_ranks);
+    // (With fewer frames than ranks the last ranks get none.)
+    const int base = num_frames / num_ranks, extra = num_frames % num_ranks;
+    s.begin = r * base + std::min(r, extra);
+    s.end = s.begin + base + (r < extra ? 1 : 0);
     if (s.empty()) {
       s.compute_begin = s.compute_end = s.begin;
     } else {
