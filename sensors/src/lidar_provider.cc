@@ -55,10 +55,6 @@ bool LidarSeedOptions::Check(std::string* error) const {
   return true;
 }
 
-int ScaledOcclusionWindow(double fx) {
-  return std::max(3, 2 * static_cast<int>(std::lround(3.0 * fx / 721.5)) + 1);
-}
-
 SparseDepth LidarSamples(const LidarScan& scan, const Pose& T_camera_lidar,
                          const PinholeCamera& camera, const LidarSeedOptions& options) {
   const int w = camera.width, h = camera.height;
@@ -84,7 +80,7 @@ SparseDepth LidarSamples(const LidarScan& scan, const Pose& T_camera_lidar,
     }
   }
   const int window =
-      options.occlusion_window > 0 ? options.occlusion_window : ScaledOcclusionWindow(camera.fx);
+      options.occlusion_window > 0 ? options.occlusion_window : eval::ScaledOcclusionWindow(camera.fx);
   const ImageF visible =
       window > 1 ? eval::OcclusionFilter(depth, window, options.occlusion_ratio) : depth;
   SparseDepth samples;

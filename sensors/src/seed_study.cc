@@ -10,6 +10,7 @@
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
 #include "urbanmvs/core/timer.h"
+#include "urbanmvs/eval/lidar_ground_truth.h"
 #include "urbanmvs/eval/metrics_accumulator.h"
 #include "urbanmvs/eval/scan_split.h"
 #include "urbanmvs/mvs/patch_match.h"
@@ -95,7 +96,7 @@ StudyData SplitSequence(const Sequence& sequence, const SeedStudyOptions& option
     d.seed_sequence.scans[i] = split.seed_points;
     d.eval_mask.push_back(split.eval_mask);
     eval::LidarDepthOptions gt = options.ground_truth;
-    if (gt.occlusion_window == 0) gt.occlusion_window = ScaledOcclusionWindow(f.camera.fx);
+    if (gt.occlusion_window == 0) gt.occlusion_window = eval::ScaledOcclusionWindow(f.camera.fx);
     d.gt.push_back(
         eval::GroundTruthFromLidar(sequence.scans[i], sequence.T_camera_lidar, f.camera, gt));
   }

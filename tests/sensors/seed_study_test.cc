@@ -108,7 +108,7 @@ TEST(SeedStudy, TheEvaluationSetHoldsNoSeedPixel) {
   size_t full = 0;
   for (int i = 0; i < seq.size(); ++i) {
     eval::LidarDepthOptions o;
-    o.occlusion_window = ScaledOcclusionWindow(seq.frames[i].camera.fx);
+    o.occlusion_window = eval::ScaledOcclusionWindow(seq.frames[i].camera.fx);
     const ImageF gt =
         eval::GroundTruthFromLidar(seq.scans[i], seq.T_camera_lidar, seq.frames[i].camera, o);
     for (float d : gt.vector()) full += d > 0;

@@ -25,7 +25,7 @@ struct LidarSeedOptions {
   double min_depth = 0.5;   // metres (z-depth in the camera), points nearer are dropped, >= 0
   double max_depth = 80.0;  // metres, > min_depth (the KITTI cap)
   // Occlusion filter window, pixels, odd, >= 1 (1 = no filter); 0 =
-  // ScaledOcclusionWindow(camera.fx), the ground truth's 7 pixels at KITTI's focal length scaled to
+  // eval::ScaledOcclusionWindow(camera.fx), the ground truth's 7 pixels at KITTI's focal length scaled to
   // the camera (the same angle at any resolution).
   int occlusion_window = 0;
   // A point is dropped when a point of its window is nearer than occlusion_ratio times its depth,
@@ -55,10 +55,6 @@ void VisitFields(LidarSeedOptions& o, V& v) {
 // Throws std::invalid_argument with Check()'s message. Prepare() throws InputError(sequence.source,
 // ...) when the sequence has no scans or no LiDAR extrinsic.
 std::unique_ptr<SeedProvider> MakeLidarSeedProvider(const LidarSeedOptions& options = {});
-
-// The ground-truth protocol's occlusion window (7 pixels at a 721.5-pixel focal length, KITTI's)
-// for a camera of focal length fx: 2 * round(3 * fx / 721.5) + 1, at least 3.
-int ScaledOcclusionWindow(double fx);
 
 // The visible LiDAR samples of one camera: nearest point per pixel at its sub-pixel projection,
 // occlusion filtered. Exposed for tests and tools.
