@@ -60,6 +60,7 @@ patch_match:
   seed_normal_noise_deg: 3.0    # degrees
   seed_prior_sigma: 0.05        # seeded pixels keep a soft prior (relative depth width) at every level;
                                 # 0 = seeds only initialize the coarsest level (the paper)
+  seed_prior_weight: 4.0         # weight of the seed prior against the photometric cost (planar prior: 1)
   # Execution.
   random_seed: 0                # counter-based random numbers: same seed, same result
   num_threads: 0                # CPU threads; 0 = all cores

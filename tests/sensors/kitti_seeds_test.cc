@@ -9,6 +9,7 @@
 
 #include "test_data.h"
 #include "urbanmvs/eval/lidar_ground_truth.h"
+#include "urbanmvs/io/config.h"
 #include "urbanmvs/io/kitti_odometry.h"
 #include "urbanmvs/sensors/keypoint_provider.h"
 #include "urbanmvs/sensors/keypoint_tracker.h"
@@ -181,6 +182,40 @@ TEST(KittiSeeds, SeededRunsReduceTheRmseAtHalfResolution) {
   // little (measured RMSE 10.75 vs 10.63 m, Abs Rel 0.211 vs 0.212), and must not hurt.
   EXPECT_LT(keypoints.metrics.abs_rel, 1.02 * none.metrics.abs_rel);
   EXPECT_LT(keypoints.metrics.rmse, 1.03 * none.metrics.rmse);
+}
+
+// Issue 4's criterion (5 % of the LiDAR points as seeds, scored on the other 95 %: dense Abs Rel at
+// most half of the unseeded run's) at the scale the CPU allows: the full schedule of
+// configs/kitti.yaml at quarter resolution (306 x 92), frames 5..16 reconstructed and 6..15 scored.
+// Measured: unseeded Abs Rel 0.219, RMSE 11.39 m; seeded 0.081, 6.41 m. With the seed prior at the
+// planar prior's weight (seed_prior_weight 1) the seeded run stayed at 0.128: PatchMatch left the
+// seeded pixels at three times the seeds' own error.
+TEST(KittiSeeds, FivePercentLidarSeedsHalveTheAbsRelAtQuarterResolution) {
+  URBANMVS_REQUIRE_DATA(dir, "kitti_odometry_04");
+  const Sequence seq = DownsampleSequence(ReadKitti(dir, 5, 16, true), 4);
+  ASSERT_EQ(seq.frames[0].camera.width, 306);
+  SeedStudyOptions o;
+  io::Config::Load(testing::SourceDir() + "/configs/kitti.yaml")
+      .Read("patch_match", &o.patch_match);
+  o.patch_match.backend = mvs::Backend::kCpu;
+  o.unscored_edge_frames = 1;
+  o.counts = {0, -1};
+  o.seed_fraction = 0.05;
+  std::vector<StudyProvider> providers;
+  providers.push_back({"lidar", MakeLidarSeedProvider()});
+  const std::vector<SeedStudyRun> runs = RunSeedStudy(seq, providers, o);
+  ASSERT_EQ(runs.size(), 2u);
+  const SeedStudyRun& none = runs[0];
+  const SeedStudyRun& lidar = runs[1];
+  for (const SeedStudyRun& r : runs) {
+    std::printf("%-6s %5.0f seeds/frame (%.1f%% of the pixels): Abs Rel %.4f, RMSE %.3f m\n",
+                r.provider.c_str(), r.mean_samples, 100 * r.mean_seeded_fraction, r.metrics.abs_rel,
+                r.metrics.rmse);
+    EXPECT_EQ(r.frames, 10);
+  }
+  EXPECT_GT(lidar.mean_samples, 300);
+  EXPECT_LE(lidar.metrics.abs_rel, 0.5 * none.metrics.abs_rel);
+  EXPECT_LT(lidar.metrics.rmse, 0.8 * none.metrics.rmse);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "schedule.h"
 
+#include <algorithm>
+#include <cstdlib>
 #include <thread>
 
 namespace urbanmvs::mvs::internal {
@@ -15,10 +17,16 @@ StageScheduler::StageScheduler(const StagePlan& plan, int num_workers, Callbacks
       running_(num_frames_, false),
       retired_(num_frames_, false),
       published_low_(num_frames_, 0) {
+  int reach = 0, geometric = 0;
   for (int f = 0; f < num_frames_; ++f) {
     if (plan_.skipped[f]) done_[f] = num_stages_;
-    for (int s : plan_.sources[f]) users_[s].push_back(f);
+    for (int s : plan_.sources[f]) {
+      users_[s].push_back(f);
+      reach = std::max(reach, std::abs(s - f));
+    }
   }
+  for (const Stage& stage : plan_.stages) geometric += stage.kind == Stage::kGeometric ? 1 : 0;
+  window_ = reach * (geometric + 1) + num_workers_;
 }
 
 bool StageScheduler::Ready(int f) const {
@@ -67,7 +75,7 @@ void StageScheduler::Worker(int worker) {
       }
     }
     if (pick < 0) {
-      if (admitted_ < num_frames_) {
+      if (admitted_ < num_frames_ && (admitted_ - next_retire_ < window_ || num_running_ == 0)) {
         ++admitted_;
         continue;
       }
@@ -76,6 +84,7 @@ void StageScheduler::Worker(int worker) {
     }
     const int stage = done_[pick];
     running_[pick] = true;
+    ++num_running_;
     lock.unlock();
     try {
       callbacks_.run(pick, stage, worker);
@@ -83,11 +92,13 @@ void StageScheduler::Worker(int worker) {
       lock.lock();
       if (!error_) error_ = std::current_exception();
       running_[pick] = false;
+      --num_running_;
       cv_.notify_all();
       return;
     }
     lock.lock();
     running_[pick] = false;
+    --num_running_;
     ++done_[pick];
     AfterStage(pick);
     cv_.notify_all();
@@ -95,8 +106,9 @@ void StageScheduler::Worker(int worker) {
 }
 
 void StageScheduler::AfterStage(int frame) {
-  // Publications of the sources of `frame` that no user reads anymore: a geometric stage k of user u reads
-  // the source's publication of stage k - 1, so it is dead once every user has done stage k.
+  // Publications of the sources of `frame` that no user reads anymore: a geometric stage k of user
+  // u reads the source's publication of stage k - 1, so it is dead once every user has done stage
+  // k.
   auto collect = [&](int s) {
     while (published_low_[s] < num_stages_) {
       const int p = published_low_[s];
