@@ -21,7 +21,7 @@ urbanmvs_set_warnings(urbanmvs_cli_commands)
 # urbanmvs: every command; `reconstruct` exports PCD tiles (PCL) and `export` exports an existing map.
 add_executable(urbanmvs main.cc commands.cc reconstruct_command.cc reconstruct_setup.cc export_command.cc)
 target_compile_definitions(urbanmvs PRIVATE URBANMVS_CLI_WITH_EXPORT=1)
-target_link_libraries(urbanmvs PRIVATE urbanmvs_cli_commands urbanmvs::export)
+target_link_libraries(urbanmvs PRIVATE urbanmvs_cli_commands urbanmvs::distributed urbanmvs::export)
 urbanmvs_set_warnings(urbanmvs)
 # `calib` (LiDAR-camera extrinsic, Ceres) only in urbanmvs: urbanmvs-gpu and the commands library
 # stay free of Ceres. calib/ is added after sdk/, so the target is linked by name.
@@ -35,7 +35,7 @@ install(TARGETS urbanmvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # urbanmvs-gpu: the same commands without PCL (whose VTK closure is ~90 MB), small enough to copy to GPU
 # machines; its `reconstruct` writes the tile map and leaves the export to `urbanmvs export`.
 add_executable(urbanmvs-gpu main.cc commands.cc reconstruct_command.cc reconstruct_setup.cc)
-target_link_libraries(urbanmvs-gpu PRIVATE urbanmvs_cli_commands)
+target_link_libraries(urbanmvs-gpu PRIVATE urbanmvs_cli_commands urbanmvs::distributed)
 # Only the (header-only) export options, to accept the config's export: section.
 target_include_directories(urbanmvs-gpu PRIVATE ${PROJECT_SOURCE_DIR}/sdk/export/include)
 urbanmvs_set_warnings(urbanmvs-gpu)

@@ -1,8 +1,9 @@
-// urbanmvs reconstruct [DATASET] --out MAP_DIR: the whole pipeline, seeds -> PatchMatch (with the refiner at
-// every scale) -> multi-view fusion -> tile map -> exported tiles. Without DATASET it reconstructs the built-in
-// synthetic street.
+// urbanmvs reconstruct [DATASET] --out MAP_DIR: the whole pipeline, seeds -> PatchMatch (with the
+// refiner at every scale) -> multi-view fusion -> tile map -> exported tiles. Without DATASET it
+// reconstructs the built-in synthetic street.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
 #include "urbanmvs/core/timer.h"
+#include "urbanmvs/distributed/shard_plan.h"
 #include "urbanmvs/export/map_export.h"  // ExportOptions only, unless URBANMVS_CLI_WITH_EXPORT
 #include "urbanmvs/fusion/streaming_fusion.h"
 #include "urbanmvs/map/tile_map.h"
@@ -35,11 +37,12 @@ const char kUsage[] =
     "with Autoware's pointcloud_map_metadata.yaml and map_projector_info.yaml.\n"
     "Without DATASET the built-in synthetic street is reconstructed (416x128, 8 frames).\n"
     "\n"
-    "  --config FILE     YAML with dataset:, patch_match:, refine:, seeds:, fusion:, map:, export:\n"
+    "  --config FILE     YAML with dataset:, patch_match:, refine:, seeds:, fusion:, map:, "
+    "export:\n"
     "                    sections (configs/default.yaml documents every key)\n"
     "  --frames A:B      frame numbers A to B inclusive\n"
     "  --backend B       cpu or cuda, for PatchMatch and the refiner (overrides the config)\n"
-    "  --seeds P         seed provider (overrides seeds.provider): " ;
+    "  --seeds P         seed provider (overrides seeds.provider): ";
 
 }  // namespace
 
@@ -47,7 +50,8 @@ int RunReconstruct(int argc, char** argv) {
   const Args args(argc, argv, {"out", "config", "frames", "backend", "seeds"}, {"resume", "quiet"});
   if (args.Help()) {
     std::cout << kUsage << sensors::SeedProviderNames()
-              << "\n  --resume          continue an interrupted run in MAP_DIR (no point is added twice)\n"
+              << "\n  --resume          continue an interrupted run in MAP_DIR (no point is added "
+                 "twice)\n"
                  "  --quiet           warnings and errors only\n";
     return 0;
   }
@@ -57,7 +61,8 @@ int RunReconstruct(int argc, char** argv) {
 
   ReconstructSetup s = ReadReconstructSetup(args);
 
-  // --- Input ---------------------------------------------------------------------------------------
+  // --- Input
+  // ---------------------------------------------------------------------------------------
   Timer total;
   std::string source;
   const Sequence sequence = LoadReconstructSequence(args, &s, &source);
@@ -73,7 +78,8 @@ int RunReconstruct(int argc, char** argv) {
     LogInfo(StrCat("reconstruct: ", out.string(), " already holds all ", n, " frames"));
   }
 
-  // --- PatchMatch + refiner + fusion ----------------------------------------------------------------
+  // --- PatchMatch + refiner + fusion
+  // ----------------------------------------------------------------
   mvs::PatchMatch patch_match(s.patch_match);
   std::unique_ptr<refine::GraphRefiner> refiner;
   if (s.patch_match.refine) {
@@ -83,16 +89,27 @@ int RunReconstruct(int argc, char** argv) {
   fusion::StreamingFusion fusion(s.fusion);
   if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());
 
-  // A resumed run re-estimates the frames whose maps the next ones depend on (each geometric pass reads
-  // the neighbours' maps, so frame k depends on frames up to 2 * scales * N_geom away) and fuses only the
-  // frames not yet in the map. Random numbers are keyed by frame number: the maps are the same as in an
-  // uninterrupted run.
-  const int history = 2 * s.patch_match.num_scales * (s.patch_match.num_geom_iterations + 1);
-  const int first = std::max(0, resume_from - history);
+  // A resumed run re-estimates the frames whose maps the remaining ones depend on (each geometric
+  // pass reads the sources' maps of the pass before; the sources come from the poses, so a stop
+  // reaches further back) and fuses only the frames not yet in the map. Random numbers are keyed by
+  // frame number: the maps are the same as in an uninterrupted run.
+  int first = 0;
+  if (resume_from > 0 && resume_from < n) {
+    std::vector<Pose> poses;
+    for (const Frame& f : sequence.frames) poses.push_back(f.T_world_camera);
+    first = distributed::ComputeRange(distributed::PatchMatchDependencies(poses, s.patch_match),
+                                      resume_from, n, distributed::PatchMatchChain(s.patch_match))
+                .first;
+  }
   const Sequence part = SubSequence(sequence, first, n);
   SequenceFrameSource frames(part);
   const auto seeds = sensors::MakeSeedFunction(*s.provider, part);
   const int checkpoint_every = 10;
+  // Test hook: URBANMVS_TEST_EXIT_AFTER_CHECKPOINT=K ends the process (exit status 75, no clean-up)
+  // right after its K-th checkpoint, as a crash there would; tests resume the map and compare.
+  const char* exit_hook = std::getenv("URBANMVS_TEST_EXIT_AFTER_CHECKPOINT");
+  const int exit_after_checkpoint = exit_hook != nullptr ? std::atoi(exit_hook) : 0;
+  int checkpoints = 0;
   Progress progress("reconstruct", n - resume_from);
   size_t points = 0;
   if (first < n && resume_from < n) {
@@ -105,7 +122,10 @@ int RunReconstruct(int argc, char** argv) {
             points += b.cloud.size();
             tile_map.Insert(b.cloud);
           }
-          if ((frame + 1) % checkpoint_every == 0) tile_map.Checkpoint(frame + 1, fusion.SaveState());
+          if ((frame + 1) % checkpoint_every == 0) {
+            tile_map.Checkpoint(frame + 1, fusion.SaveState());
+            if (++checkpoints == exit_after_checkpoint) std::_Exit(75);
+          }
           progress.Advance();
         },
         s.provider->name() == "none" ? nullptr : seeds);
@@ -124,25 +144,28 @@ int RunReconstruct(int argc, char** argv) {
       map_export::ExportMap(out.string(), (out / "export").string(), s.export_options).files.size();
 #else
   const size_t exported_files = 0;
-  LogInfo(StrCat("reconstruct: this build has no PCL; export the map with `urbanmvs export ", out.string(), "`"));
+  LogInfo(StrCat("reconstruct: this build has no PCL; export the map with `urbanmvs export ",
+                 out.string(), "`"));
 #endif
   const double export_seconds = export_timer.Seconds();
 
   const mvs::PatchMatchStats& st = patch_match.stats();
   const double frames_done = std::max(1, st.frames);
-  std::printf("reconstructed %s: %d frames (%d skipped), %zu fused points, %zu map voxels in %zu tiles\n",
-              source.c_str(), st.frames, st.skipped_frames, points,
-              static_cast<size_t>(tile_map.stats().voxels), tile_map.Tiles().size());
-  // Stage times are summed over frames that run concurrently (CUDA streams), so the refiner's part is
-  // given as its share of the stage time, not subtracted from the wall clock.
+  std::printf(
+      "reconstructed %s: %d frames (%d skipped), %zu fused points, %zu map voxels in %zu tiles\n",
+      source.c_str(), st.frames, st.skipped_frames, points,
+      static_cast<size_t>(tile_map.stats().voxels), tile_map.Tiles().size());
+  // Stage times are summed over frames that run concurrently (CUDA streams), so the refiner's part
+  // is given as its share of the stage time, not subtracted from the wall clock.
   const double stage_seconds =
       st.load + st.initialize + st.photometric + st.planar + st.geometric + st.refine + st.output;
-  std::printf("time per frame: PatchMatch %.1f ms (refiner %.0f%% of the stage time), fusion %.1f ms; "
-              "input %.1f s, export %.1f s, total %.1f s\n",
-              1e3 * st.total / frames_done, stage_seconds > 0 ? 100 * st.refine / stage_seconds : 0.0,
-              1e3 * fusion.stats().seconds / frames_done, input_seconds, export_seconds, total.Seconds());
-  std::printf("map: %s (export: %s, %zu files)\n", out.string().c_str(), (out / "export").string().c_str(),
-              exported_files);
+  std::printf(
+      "time per frame: PatchMatch %.1f ms (refiner %.0f%% of the stage time), fusion %.1f ms; "
+      "input %.1f s, export %.1f s, total %.1f s\n",
+      1e3 * st.total / frames_done, stage_seconds > 0 ? 100 * st.refine / stage_seconds : 0.0,
+      1e3 * fusion.stats().seconds / frames_done, input_seconds, export_seconds, total.Seconds());
+  std::printf("map: %s (export: %s, %zu files)\n", out.string().c_str(),
+              (out / "export").string().c_str(), exported_files);
   return 0;
 }
 

@@ -1,4 +1,5 @@
-// `mpirun -np 2 urbanmvs-mpi` and `-np 1` against the single-process `urbanmvs reconstruct` on the
+// `mpirun -np 2 urbanmvs-mpi` and `-np 1` (and a killed and resumed run) against the single-process
+// `urbanmvs reconstruct` on the
 // synthetic street (written by `urbanmvs simulate`; CPU backend): the same tiles, voxel counts and
 // points. The maps are
 // expected bit for bit equal (PatchMatch's owned frames are exact with the halo, fusion continues
@@ -154,6 +155,28 @@ TEST_F(MpiReconstructTest, TwoRanksAndOneRankGiveTheSingleProcessMap) {
   EXPECT_LE(one_diff, 1e-6);
   EXPECT_EQ(one_diff, 0.0);
   EXPECT_FALSE(fs::exists(fs::path(Out("two")) / "shards"));  // merged and cleaned up
+}
+
+// `reconstruct` killed right after its checkpoint at frame 10 (the test hook) and resumed gives the
+// map of an uninterrupted run: the resumed run re-estimates the frames the remaining ones read
+// (distributed::ComputeRange) and fuses from the checkpointed fusion state.
+TEST_F(MpiReconstructTest, AKilledAndResumedReconstructionGivesTheSameMap) {
+  ASSERT_EQ(simulate_->exit_code, 0) << simulate_->output;
+  const std::string cli = std::string(URBANMVS_CLI_BIN) + " reconstruct " + *street_;
+  const Result single = Shell(cli + Flags(Out("uninterrupted")));
+  ASSERT_EQ(single.exit_code, 0) << single.output;
+  const Result killed =
+      Shell("URBANMVS_TEST_EXIT_AFTER_CHECKPOINT=1 " + cli + Flags(Out("resumed")));
+  ASSERT_EQ(killed.exit_code, 75) << killed.output;
+  {
+    const map::MapReader partial(Out("resumed"));
+    EXPECT_FALSE(partial.complete());
+    EXPECT_EQ(partial.next_frame(), 10);
+  }
+  const Result resumed = Shell(cli + Flags(Out("resumed")) + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  const double diff = MaxDifference(Out("uninterrupted"), Out("resumed"));
+  EXPECT_EQ(diff, 0.0);
 }
 
 TEST_F(MpiReconstructTest, AFailingRankStopsTheRunNamingTheRankAndTheProblem) {

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "urbanmvs/core/pose.h"
@@ -72,6 +73,14 @@ struct Shard {
 // One shard per rank, in rank order. Ranks beyond the number of frames get an empty shard (they
 // still own tiles). Throws std::invalid_argument for num_frames < 0, num_ranks < 1 or reach < 0.
 std::vector<Shard> PlanShards(int num_frames, int num_ranks, int reach);
+
+// The frames [first, last) PatchMatch must run on so that the maps of the frames [begin, end) equal
+// those of a run over the whole sequence: starting from the block, `chain` times the block grows to
+// hold the sources of its frames, and finally to hold every frame within the search radius of its
+// frames. An empty block gives itself. Throws std::invalid_argument for chain < 0, a block outside
+// the sequence or a source outside it. (Also what a resumed `reconstruct` re-estimates.)
+std::pair<int, int> ComputeRange(const std::vector<FrameDependency>& dependencies, int begin,
+                                 int end, int chain);
 
 // The same blocks of owned frames, with the halo the dependencies need: starting from the owned
 // block, `chain` times the block grows to hold the sources of its frames (each link reads the
