@@ -116,14 +116,17 @@ void VisitFields(SeedsSection& o, V& v) {
 
 std::string RunTable(const std::vector<sensors::SeedStudyRun>& runs) {
   std::string table =
-      "provider            count  noise%  seeds/frame  seeded%    RMSE  AbsRel  compl  frames\n";
-  char line[256];
+      "provider            count  noise%  seeds/frame  seeded%    RMSE  AbsRel  compl  frames"
+      "   AbsRel in seeds (seeds' own) / outside\n";
+  char line[320];
   for (const sensors::SeedStudyRun& r : runs) {
-    std::snprintf(line, sizeof(line), "%-18s %6s %7.2f %12.0f %8.2f %7.3f %7.4f %6.3f %7d\n",
+    std::snprintf(line, sizeof(line),
+                  "%-18s %6s %7.2f %12.0f %8.2f %7.3f %7.4f %6.3f %7d   %.4f (%.4f) / %.4f\n",
                   r.provider.c_str(),
                   r.requested_count < 0 ? "all" : std::to_string(r.requested_count).c_str(),
                   r.noise_percent, r.mean_samples, 100 * r.mean_seeded_fraction, r.metrics.rmse,
-                  r.metrics.abs_rel, r.metrics.completeness, r.frames);
+                  r.metrics.abs_rel, r.metrics.completeness, r.frames, r.abs_rel_seeded,
+                  r.seed_abs_rel, r.abs_rel_unseeded);
     table += line;
   }
   return table;

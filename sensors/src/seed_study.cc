@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 
-#include "urbanmvs/io/file_io.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
@@ -13,6 +13,7 @@
 #include "urbanmvs/eval/lidar_ground_truth.h"
 #include "urbanmvs/eval/metrics_accumulator.h"
 #include "urbanmvs/eval/scan_split.h"
+#include "urbanmvs/io/file_io.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/sensors/lidar_provider.h"
 
@@ -114,6 +115,8 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
   const Sequence& seq = data.seed_sequence;
   std::mutex mutex;
   double samples = 0, seeded = 0;
+  // Per frame, until its result is scored: the seed map's depth and where it is seeded.
+  std::map<int, std::pair<ImageF, ImageU8>> seed_depth;
   mvs::PatchMatch::SeedFunction seed_fn;
   if (provider != nullptr) {
     seed_fn = [&](int frame, const Frame&) {
@@ -123,9 +126,12 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
       std::lock_guard<std::mutex> lock(mutex);
       samples += static_cast<double>(r.samples.size());
       seeded += r.map.empty() ? 0.0 : static_cast<double>(r.map.NumSeeded()) / pixels;
+      if (!r.map.empty()) seed_depth[frame] = {r.map.depth, r.map.valid};
       return std::move(r.map);
     };
   }
+  double sum_seeded = 0, sum_seed = 0, sum_unseeded = 0;
+  int split_frames = 0;
   const std::string count_text = count < 0 ? "all" : std::to_string(count);
   Progress progress(
       StrCat("run ", index, "/", total, " ", name, " n=", count_text, " noise ", noise, "%"),
@@ -142,10 +148,37 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
         metrics.Add(seq.frames[frame].name,
                     eval::ComputeDepthMetrics(maps.depth, data.gt[frame], options.metrics,
                                               data.eval_mask[frame]));
+        std::pair<ImageF, ImageU8> seeds;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          auto it = seed_depth.find(frame);
+          if (it == seed_depth.end()) return;
+          seeds = std::move(it->second);
+          seed_depth.erase(it);
+        }
+        // The evaluation mask split by the seed map (0 = not scored).
+        const ImageU8& mask = data.eval_mask[frame];
+        ImageU8 inside(mask.width(), mask.height(), 1, 0), outside = inside;
+        for (int y = 0; y < mask.height(); ++y) {
+          for (int x = 0; x < mask.width(); ++x) {
+            if (mask(x, y) == 0) continue;
+            (seeds.second(x, y) != 0 ? inside : outside)(x, y) = 255;
+          }
+        }
+        const ImageF& gt = data.gt[frame];
+        sum_seeded += eval::ComputeDepthMetrics(maps.depth, gt, options.metrics, inside).abs_rel;
+        sum_seed += eval::ComputeDepthMetrics(seeds.first, gt, options.metrics, inside).abs_rel;
+        sum_unseeded += eval::ComputeDepthMetrics(maps.depth, gt, options.metrics, outside).abs_rel;
+        ++split_frames;
       },
       seed_fn);
   progress.Finish();
   run.metrics = metrics.Mean();
+  if (split_frames > 0) {
+    run.abs_rel_seeded = sum_seeded / split_frames;
+    run.seed_abs_rel = sum_seed / split_frames;
+    run.abs_rel_unseeded = sum_unseeded / split_frames;
+  }
   run.frames = metrics.NumScoredFrames();
   run.mean_samples = samples / seq.size();
   run.mean_seeded_fraction = seeded / seq.size();
@@ -244,16 +277,19 @@ std::string SeedStudyCsv(const std::vector<SeedStudyRun>& runs) {
   std::string csv =
       "provider,requested_count,noise_percent,mean_samples,mean_seeded_fraction,abs_rel,sq_rel,"
       "rmse,rmse_log,"
-      "delta1,delta2,delta3,completeness,num_gt,num_evaluated,frames,seconds\n";
-  char line[512];
+      "delta1,delta2,delta3,completeness,num_gt,num_evaluated,frames,seconds,abs_rel_seeded,"
+      "seed_abs_rel,abs_rel_unseeded\n";
+  char line[640];
   for (const SeedStudyRun& r : runs) {
     const eval::DepthMetrics& m = r.metrics;
-    std::snprintf(line, sizeof(line),
-                  "%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%zu,%zu,%d,%.3f\n",
-                  r.provider.c_str(), r.requested_count, r.noise_percent, r.mean_samples,
-                  r.mean_seeded_fraction, m.abs_rel, m.sq_rel, m.rmse, m.rmse_log, m.delta1,
-                  m.delta2, m.delta3, m.completeness, m.num_gt, m.num_evaluated, r.frames,
-                  r.seconds);
+    std::snprintf(
+        line, sizeof(line),
+        "%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%zu,%zu,%d,%.3f,%.6g,"
+        "%.6g,%.6g\n",
+        r.provider.c_str(), r.requested_count, r.noise_percent, r.mean_samples,
+        r.mean_seeded_fraction, m.abs_rel, m.sq_rel, m.rmse, m.rmse_log, m.delta1, m.delta2,
+        m.delta3, m.completeness, m.num_gt, m.num_evaluated, r.frames, r.seconds, r.abs_rel_seeded,
+        r.seed_abs_rel, r.abs_rel_unseeded);
     csv += line;
   }
   return csv;

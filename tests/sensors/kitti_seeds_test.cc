@@ -216,6 +216,14 @@ TEST(KittiSeeds, FivePercentLidarSeedsHalveTheAbsRelAtQuarterResolution) {
   EXPECT_GT(lidar.mean_samples, 300);
   EXPECT_LE(lidar.metrics.abs_rel, 0.5 * none.metrics.abs_rel);
   EXPECT_LT(lidar.metrics.rmse, 0.8 * none.metrics.rmse);
+  // Inside the seeded triangles the result keeps the seeds' accuracy (measured 0.025 vs the seeds'
+  // 0.024; 0.076 at seed_prior_weight 1); outside them it is worse but better than unseeded.
+  std::printf("Abs Rel inside the seeds %.4f (the seeds' own %.4f), outside %.4f\n",
+              lidar.abs_rel_seeded, lidar.seed_abs_rel, lidar.abs_rel_unseeded);
+  EXPECT_GT(lidar.seed_abs_rel, 0.0);
+  EXPECT_LT(lidar.abs_rel_seeded, 1.5 * lidar.seed_abs_rel);
+  EXPECT_GT(lidar.abs_rel_unseeded, lidar.abs_rel_seeded);
+  EXPECT_EQ(none.abs_rel_seeded, 0.0);
 }
 
 }  // namespace

@@ -130,14 +130,15 @@ TEST(SeedStudy, CsvHasOneRowPerRun) {
   EXPECT_EQ(header,
             "provider,requested_count,noise_percent,mean_samples,mean_seeded_fraction,abs_rel,sq_"
             "rel,rmse,rmse_log,"
-            "delta1,delta2,delta3,completeness,num_gt,num_evaluated,frames,seconds");
+            "delta1,delta2,delta3,completeness,num_gt,num_evaluated,frames,seconds,abs_rel_seeded,"
+            "seed_abs_rel,abs_rel_unseeded");
   int rows = 0;
   while (std::getline(in, line)) {
     std::vector<std::string> fields;
     std::stringstream s(line);
     std::string f;
     while (std::getline(s, f, ',')) fields.push_back(f);
-    ASSERT_EQ(fields.size(), 17u) << line;
+    ASSERT_EQ(fields.size(), 20u) << line;
     EXPECT_EQ(fields[0], runs[rows].provider);
     EXPECT_EQ(std::stoi(fields[1]), runs[rows].requested_count);
     EXPECT_NEAR(std::stod(fields[7]), runs[rows].metrics.rmse, 1e-5 * runs[rows].metrics.rmse);

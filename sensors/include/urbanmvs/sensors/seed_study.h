@@ -71,8 +71,15 @@ struct SeedStudyRun {
   double mean_samples = 0;          // seeds per frame actually used (after the quality controls)
   double mean_seeded_fraction = 0;  // of the pixels, seeded in the SeedMap
   eval::DepthMetrics metrics;       // mean over frames (eval::MetricsAccumulator)
-  int frames = 0;                   // frames scored
-  double seconds = 0;               // wall clock of the run
+  // Where the error lies, over the same evaluation pixels split by the seed map (seeded runs; zero
+  // for the baseline): Abs Rel of the result inside the seeded pixels, of the seed map itself
+  // there (what the seeds alone would give), and of the result outside them. Means over frames.
+  // A result far worse than its seeds inside means PatchMatch overrules good seeds.
+  double abs_rel_seeded = 0;
+  double seed_abs_rel = 0;
+  double abs_rel_unseeded = 0;
+  int frames = 0;      // frames scored
+  double seconds = 0;  // wall clock of the run
 };
 
 // A provider named in the sweep, prepared by the caller (options from the config). Its quality
@@ -99,7 +106,7 @@ Sequence DownsampleSequence(const Sequence& sequence, int factor);
 
 // CSV, one row per run, written atomically: provider,requested_count,noise_percent,mean_samples,
 // mean_seeded_fraction,abs_rel,sq_rel,rmse,rmse_log,delta1,delta2,delta3,completeness,num_gt,num_evaluated,
-// frames,seconds.
+// frames,seconds,abs_rel_seeded,seed_abs_rel,abs_rel_unseeded.
 std::string SeedStudyCsv(const std::vector<SeedStudyRun>& runs);
 void WriteSeedStudyCsv(const std::string& path, const std::vector<SeedStudyRun>& runs);
 // The effective options of a study (YAML text, e.g. from io::ConfigWriter), written atomically.
