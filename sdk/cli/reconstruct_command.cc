@@ -61,8 +61,7 @@ int RunReconstruct(int argc, char** argv) {
 
   ReconstructSetup s = ReadReconstructSetup(args);
 
-  // --- Input
-  // ---------------------------------------------------------------------------------------
+  // --- Input -------------------------------------------------------------------------------------
   Timer total;
   std::string source;
   const Sequence sequence = LoadReconstructSequence(args, &s, &source);
@@ -78,8 +77,7 @@ int RunReconstruct(int argc, char** argv) {
     LogInfo(StrCat("reconstruct: ", out.string(), " already holds all ", n, " frames"));
   }
 
-  // --- PatchMatch + refiner + fusion
-  // ----------------------------------------------------------------
+  // --- PatchMatch + refiner + fusion -------------------------------------------------------------
   mvs::PatchMatch patch_match(s.patch_match);
   std::unique_ptr<refine::GraphRefiner> refiner;
   if (s.patch_match.refine) {
