@@ -1,5 +1,6 @@
-// urbanmvs ablation DATASET --out RESULTS.md: the paper's ablation table (Table II) on a KITTI sequence with
-// LiDAR ground truth: baseline (ACMP), baseline + MS + Ref, + MS, + MS + KP, + MS + KP + GC, full.
+// urbanmvs ablation DATASET --out RESULTS.md: the paper's ablation table (Table II) on a KITTI
+// sequence with LiDAR ground truth: baseline (ACMP), baseline + MS + Ref, + MS, + MS + KP, + MS +
+// KP + GC, full.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -31,11 +32,16 @@ const char kUsage[] =
     "usage: urbanmvs ablation DATASET --out RESULTS.md [--config FILE] [--keypoints PATH]\n"
     "                         [--frames A:B] [--backend cpu|cuda] [--json OUT]\n"
     "\n"
-    "Runs the paper's ablation (Table II) on a KITTI dataset and scores every row against the frames'\n"
-    "own LiDAR (BASELINES.md protocol, dense and mv-filtered). Rows: Baseline (ACMP: single scale,\n"
-    "planar priors, geometric passes), Baseline + MS + Ref, + MS, + MS + KP, + MS + KP + GC, and the\n"
-    "full method (+ Ref). MS = 3 scales, KP = keypoint seeds (--keypoints: a COLMAP model; default\n"
-    "DATASET/colmap_sparse), GC = the depth-normal consistency term, Ref = the refiner at every scale.\n"
+    "Runs the paper's ablation (Table II) on a KITTI dataset and scores every row against the "
+    "frames'\n"
+    "own LiDAR (BASELINES.md protocol, dense and mv-filtered). Rows: Baseline (ACMP: single "
+    "scale,\n"
+    "planar priors, geometric passes), Baseline + MS + Ref, + MS, + MS + KP, + MS + KP + GC, and "
+    "the\n"
+    "full method (+ Ref). MS = 3 scales, KP = keypoint seeds (--keypoints: a COLMAP model; "
+    "default\n"
+    "DATASET/colmap_sparse), GC = the depth-normal consistency term, Ref = the refiner at every "
+    "scale.\n"
     "The other parameters come from the config's patch_match: and refine: sections.\n";
 
 struct Row {
@@ -55,7 +61,8 @@ std::string Mark(bool on) { return on ? "yes" : "-"; }
 }  // namespace
 
 int RunAblation(int argc, char** argv) {
-  const Args args(argc, argv, {"out", "config", "keypoints", "frames", "backend", "json"}, {"quiet"});
+  const Args args(argc, argv, {"out", "config", "keypoints", "frames", "backend", "json"},
+                  {"quiet"});
   if (args.Help()) {
     std::cout << kUsage;
     return 0;
@@ -97,13 +104,16 @@ int RunAblation(int argc, char** argv) {
   std::vector<std::vector<int>> sources;
   for (const auto& s : mvs::SelectSourceViews(poses, protocol)) sources.push_back(s.sources);
 
-  const std::string device = base.backend == mvs::Backend::kCuda ? gpu::DeviceDescription(0) : "CPU";
+  const std::string device =
+      base.backend == mvs::Backend::kCuda ? gpu::DeviceDescription(0) : "CPU";
   std::ostringstream table;
-  table << "| method | MS | KP | GC | Ref | compl | AbsRel | SqRel | RMSE | RMSE log | d<1.25 | d<1.25^2 "
+  table << "| method | MS | KP | GC | Ref | compl | AbsRel | SqRel | RMSE | RMSE log | d<1.25 | "
+           "d<1.25^2 "
            "| d<1.25^3 | mv compl | mv AbsRel | mv RMSE | ms/frame |\n"
         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream json;
-  json << "{\n  \"dataset\": \"" << path << "\",\n  \"device\": \"" << device << "\",\n  \"rows\": [";
+  json << "{\n  \"dataset\": \"" << path << "\",\n  \"device\": \"" << device
+       << "\",\n  \"rows\": [";
   for (size_t r = 0; r < std::size(kRows); ++r) {
     const Row& row = kRows[r];
     mvs::PatchMatchOptions o = base;
@@ -124,12 +134,13 @@ int RunAblation(int argc, char** argv) {
     const eval::DepthMetrics d = q.dense.Mean(), m = q.filtered.Mean();
     const double ms = 1e3 * pm.stats().total / std::max(1, pm.stats().frames);
     char line[512];
-    std::snprintf(line, sizeof(line),
-                  "| %s | %s | %s | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | "
-                  "%.3f | %.3f | %.1f |\n",
-                  row.name, Mark(row.ms).c_str(), Mark(row.kp).c_str(), Mark(row.gc).c_str(),
-                  Mark(row.ref).c_str(), d.completeness, d.abs_rel, d.sq_rel, d.rmse, d.rmse_log, d.delta1,
-                  d.delta2, d.delta3, m.completeness, m.abs_rel, m.rmse, ms);
+    std::snprintf(
+        line, sizeof(line),
+        "| %s | %s | %s | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | "
+        "%.3f | %.3f | %.1f |\n",
+        row.name, Mark(row.ms).c_str(), Mark(row.kp).c_str(), Mark(row.gc).c_str(),
+        Mark(row.ref).c_str(), d.completeness, d.abs_rel, d.sq_rel, d.rmse, d.rmse_log, d.delta1,
+        d.delta2, d.delta3, m.completeness, m.abs_rel, m.rmse, ms);
     table << line;
     std::printf("%s", line);
     eval::EvalReportInfo info;
@@ -141,10 +152,11 @@ int RunAblation(int argc, char** argv) {
 
   std::ofstream out(args.Get("out"));
   if (!out) throw InputError(args.Get("out"), "cannot write");
-  out << "# Ablation on " << fs::path(path).filename().string() << " (" << sequence.size() << " frames, "
-      << sequence.frames[0].camera.width << "x" << sequence.frames[0].camera.height << ", " << device
-      << ")\n\n"
-      << "Written by `urbanmvs ablation`. Ground truth: each frame's own LiDAR scan (BASELINES.md protocol);\n"
+  out << "# Ablation on " << fs::path(path).filename().string() << " (" << sequence.size()
+      << " frames, " << sequence.frames[0].camera.width << "x" << sequence.frames[0].camera.height
+      << ", " << device << ")\n\n"
+      << "Written by `urbanmvs ablation`. Ground truth: each frame's own LiDAR scan (BASELINES.md "
+         "protocol);\n"
       << "KP = keypoint seeds from " << kp.path << ".\n\n"
       << table.str();
   if (args.Has("json")) std::ofstream(args.Get("json")) << json.str();

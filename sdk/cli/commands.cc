@@ -20,19 +20,25 @@ int RunCalib(int argc, char** argv);
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"info", "frames, intrinsics, baselines and LiDAR coverage of a dataset", RunInfo},
-      {"simulate", "render the synthetic street with exact ground truth (KITTI layout)", RunSimulate},
-      {"eval", "depth metrics of predicted depth maps against ground truth (BASELINES.md)", RunEval},
-      {"reconstruct", "dense 3D map: seeds, PatchMatch, refiner, fusion, tiles (default: synthetic street)",
+      {"simulate", "render the synthetic street with exact ground truth (KITTI layout)",
+       RunSimulate},
+      {"eval", "depth metrics of predicted depth maps against ground truth (BASELINES.md)",
+       RunEval},
+      {"reconstruct",
+       "dense 3D map: seeds, PatchMatch, refiner, fusion, tiles (default: synthetic street)",
        RunReconstruct},
       {"depth", "PatchMatch depth and normal maps of a dataset's frames", RunDepth},
-      {"ablation", "the paper's ablation table (MS, KP, GC, Ref) against LiDAR ground truth", RunAblation},
+      {"ablation", "the paper's ablation table (MS, KP, GC, Ref) against LiDAR ground truth",
+       RunAblation},
 #ifdef URBANMVS_CLI_WITH_EXPORT
       {"export", "export a tile map as PCD/PLY/LAS tiles with Autoware metadata", RunExport},
 #endif
 #ifdef URBANMVS_CLI_WITH_CALIB
-      {"calib", "refine or check the LiDAR-camera extrinsic from a drive's images (Ceres)", RunCalib},
+      {"calib", "refine or check the LiDAR-camera extrinsic from a drive's images (Ceres)",
+       RunCalib},
 #endif
-      {"seed-study", "RMSE vs number of seeds per provider, scored on held-out LiDAR (CSV + plot)", RunSeedStudy},
+      {"seed-study", "RMSE vs number of seeds per provider, scored on held-out LiDAR (CSV + plot)",
+       RunSeedStudy},
   };
   return commands;
 }

@@ -1,5 +1,6 @@
-// urbanmvs export MAP_DIR [--out DIR] [--config FILE]: a tile map (urbanmvs reconstruct) as one PCD per tile
-// (and PLY/LAS per the config's export: section) with Autoware's pointcloud_map_metadata.yaml.
+// urbanmvs export MAP_DIR [--out DIR] [--config FILE]: a tile map (urbanmvs reconstruct) as one PCD
+// per tile (and PLY/LAS per the config's export: section) with Autoware's
+// pointcloud_map_metadata.yaml.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,7 +18,8 @@ namespace {
 const char kUsage[] =
     "usage: urbanmvs export MAP_DIR [--out DIR] [--config FILE] [--ply] [--las]\n"
     "\n"
-    "Writes the tiles of a map folder (urbanmvs reconstruct --out MAP_DIR) as binary PCD files (and\n"
+    "Writes the tiles of a map folder (urbanmvs reconstruct --out MAP_DIR) as binary PCD files "
+    "(and\n"
     "PLY / LAS 1.4 with --ply / --las or the config's export: section) into DIR (default\n"
     "MAP_DIR/export), with pointcloud_map_metadata.yaml and map_projector_info.yaml.\n";
 
@@ -41,7 +43,8 @@ int RunExport(int argc, char** argv) {
   const std::string out = args.Get("out", (fs::path(map_dir) / "export").string());
   const map_export::ExportSummary s = map_export::ExportMap(map_dir, out, options);
   std::printf("exported %d tiles (%lld points, %.1f MiB, %zu files) to %s in %.2f s\n", s.tiles,
-              static_cast<long long>(s.points), s.bytes / 1048576.0, s.files.size(), out.c_str(), s.seconds);
+              static_cast<long long>(s.points), s.bytes / 1048576.0, s.files.size(), out.c_str(),
+              s.seconds);
   return 0;
 }
 

@@ -79,8 +79,8 @@ SparseDepth LidarSamples(const LidarScan& scan, const Pose& T_camera_lidar,
       uv[i] = p.cast<float>();
     }
   }
-  const int window =
-      options.occlusion_window > 0 ? options.occlusion_window : eval::ScaledOcclusionWindow(camera.fx);
+  const int window = options.occlusion_window > 0 ? options.occlusion_window
+                                                  : eval::ScaledOcclusionWindow(camera.fx);
   const ImageF visible =
       window > 1 ? eval::OcclusionFilter(depth, window, options.occlusion_ratio) : depth;
   SparseDepth samples;

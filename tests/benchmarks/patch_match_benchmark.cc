@@ -1,9 +1,10 @@
-// PatchMatch on KITTI odometry 04 under the BASELINES.md protocol: the full schedule (or any configured
-// subset) over a range of frames, timed per stage, scored against the frames' own LiDAR (dense and
-// mv-filtered). Prints a table and writes JSON.
+// PatchMatch on KITTI odometry 04 under the BASELINES.md protocol: the full schedule (or any
+// configured subset) over a range of frames, timed per stage, scored against the frames' own LiDAR
+// (dense and mv-filtered). Prints a table and writes JSON.
 //
 //   patch_match_benchmark [--data DIR] [--frames A:B] [--backend cpu|cuda] [--downscale N]
-//                         [--config FILE] [--scales N] [--planar N] [--geom N] [--no-gc] [--json OUT]
+//                         [--config FILE] [--scales N] [--planar N] [--geom N] [--no-gc] [--json
+//                         OUT]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -18,8 +19,8 @@
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/eval/depth_preview.h"
-#include "urbanmvs/eval/sequence_evaluation.h"
 #include "urbanmvs/eval/metrics_report.h"
+#include "urbanmvs/eval/sequence_evaluation.h"
 #include "urbanmvs/gpu/device.h"
 #include "urbanmvs/io/config.h"
 #include "urbanmvs/io/kitti_odometry.h"
@@ -60,19 +61,22 @@ std::string MetricsJson(const eval::MetricsAccumulator& m) {
 
 int Run(int argc, char** argv) {
   cli::Args args(argc, argv,
-                 {"data", "frames", "backend", "downscale", "config", "scales", "planar", "geom", "json",
-                  "streams", "sequence", "preview", "set"},
+                 {"data", "frames", "backend", "downscale", "config", "scales", "planar", "geom",
+                  "json", "streams", "sequence", "preview", "set"},
                  {"no-gc", "quiet", "refine"});
   if (args.Help()) {
-    std::cout << "usage: patch_match_benchmark [--data DIR] [--sequence kitti_odometry_04] [--frames A:B]\n"
-                 "  [--backend cpu|cuda] [--downscale 0|1|2] [--config FILE] [--scales N] [--planar N]\n"
-                 "  [--geom N] [--no-gc] [--refine] [--streams N] [--set key=value,...] [--preview DIR]\n"
-                 "  [--json OUT]\n";
+    std::cout
+        << "usage: patch_match_benchmark [--data DIR] [--sequence kitti_odometry_04] [--frames "
+           "A:B]\n"
+           "  [--backend cpu|cuda] [--downscale 0|1|2] [--config FILE] [--scales N] [--planar N]\n"
+           "  [--geom N] [--no-gc] [--refine] [--streams N] [--set key=value,...] [--preview DIR]\n"
+           "  [--json OUT]\n";
     return 0;
   }
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
   const std::string dir =
-      (fs::path(args.Get("data", DefaultDataRoot())) / args.Get("sequence", "kitti_odometry_04")).string();
+      (fs::path(args.Get("data", DefaultDataRoot())) / args.Get("sequence", "kitti_odometry_04"))
+          .string();
   io::KittiOdometryOptions ko;
   const auto range = args.GetRange("frames", {0, -1});
   ko.first_frame = range.first;
@@ -94,7 +98,8 @@ int Run(int argc, char** argv) {
     std::stringstream items(args.Get("set"));
     for (std::string item; std::getline(items, item, ',');) {
       const size_t eq = item.find('=');
-      if (eq == std::string::npos) throw cli::UsageError("--set: expected key=value, got '" + item + "'");
+      if (eq == std::string::npos)
+        throw cli::UsageError("--set: expected key=value, got '" + item + "'");
       yaml += "  " + item.substr(0, eq) + ": " + item.substr(eq + 1) + "\n";
     }
     const io::Config config = io::Config::FromString(yaml, "--set");
@@ -110,16 +115,20 @@ int Run(int argc, char** argv) {
   options.gpu_streams = args.GetInt("streams", options.gpu_streams);
   if (args.Has("no-gc")) options.depth_normal_consistency = false;
 
-  const std::string device = options.backend == mvs::Backend::kCuda ? gpu::DeviceDescription(0) : "CPU";
-  std::printf("PatchMatch benchmark: %s, %d frames of %dx%d, backend %s (%s)\n", dir.c_str(), seq.size(),
-              seq.frames[0].camera.width, seq.frames[0].camera.height, mvs::ToString(options.backend),
-              device.c_str());
-  std::printf("schedule: %d scales, N_photo %d, N_planar %d, N_geom %d, GC %s, Ref %s, K %d, depth %.2f-%.1f m\n",
-              options.num_scales, options.num_photo_iterations, options.num_planar_iterations,
-              options.num_geom_iterations, options.depth_normal_consistency ? "on" : "off",
-              args.Has("refine") ? "on" : "off", options.num_sources, options.min_depth, options.max_depth);
+  const std::string device =
+      options.backend == mvs::Backend::kCuda ? gpu::DeviceDescription(0) : "CPU";
+  std::printf("PatchMatch benchmark: %s, %d frames of %dx%d, backend %s (%s)\n", dir.c_str(),
+              seq.size(), seq.frames[0].camera.width, seq.frames[0].camera.height,
+              mvs::ToString(options.backend), device.c_str());
+  std::printf(
+      "schedule: %d scales, N_photo %d, N_planar %d, N_geom %d, GC %s, Ref %s, K %d, depth "
+      "%.2f-%.1f m\n",
+      options.num_scales, options.num_photo_iterations, options.num_planar_iterations,
+      options.num_geom_iterations, options.depth_normal_consistency ? "on" : "off",
+      args.Has("refine") ? "on" : "off", options.num_sources, options.min_depth, options.max_depth);
 
-  // --refine: the global refiner after every level (the paper's Ref), with the config's refine: section.
+  // --refine: the global refiner after every level (the paper's Ref), with the config's refine:
+  // section.
   refine::RefinerOptions refiner_options;
   if (args.Has("config")) io::Config::Load(args.Get("config")).Read("refine", &refiner_options);
   refiner_options.backend = options.backend;
@@ -157,15 +166,15 @@ int Run(int argc, char** argv) {
   const double n = std::max(1, st.frames);
   std::printf("\n%-14s %10s\n", "stage", "ms/frame");
   const std::pair<const char*, double> stages[] = {
-      {"load", st.load},         {"initialize", st.initialize}, {"photometric", st.photometric},
-      {"planar", st.planar},     {"geometric", st.geometric},   {"refine", st.refine},
+      {"load", st.load},     {"initialize", st.initialize}, {"photometric", st.photometric},
+      {"planar", st.planar}, {"geometric", st.geometric},   {"refine", st.refine},
       {"output", st.output}};
   for (const auto& [name, seconds] : stages) std::printf("%-14s %10.2f\n", name, 1e3 * seconds / n);
   const double wall_ms = 1e3 * st.total / n;
   const double median_ms = 1e3 * Median(st.frame_seconds);
   std::printf("%-14s %10.2f   (wall clock of the run / frames)\n", "per frame", wall_ms);
-  std::printf("%-14s %10.2f   (median over frames of the frame's own stage times)\n", "frame median",
-              median_ms);
+  std::printf("%-14s %10.2f   (median over frames of the frame's own stage times)\n",
+              "frame median", median_ms);
   std::printf("\nquality (BASELINES.md protocol, %d frames)\n%s\n", seq.size(), "dense:");
   std::printf("%s", eval::FormatMetricsTable(dense).c_str());
   std::printf("mv-filtered (>= 2 of 4 sources, reprojection < 2 px, relative depth < 0.01):\n%s",
@@ -173,12 +182,16 @@ int Run(int argc, char** argv) {
 
   if (args.Has("json")) {
     std::ofstream out(args.Get("json"));
-    out << "{\n  \"benchmark\": \"patch_match\",\n  \"dataset\": \"" << dir << "\",\n  \"device\": \"" << device
-        << "\",\n  \"backend\": \"" << mvs::ToString(options.backend) << "\",\n  \"frames\": " << seq.size()
-        << ",\n  \"width\": " << seq.frames[0].camera.width << ",\n  \"height\": " << seq.frames[0].camera.height
-        << ",\n  \"num_scales\": " << options.num_scales << ",\n  \"num_planar_iterations\": "
-        << options.num_planar_iterations << ",\n  \"num_geom_iterations\": " << options.num_geom_iterations
-        << ",\n  \"depth_normal_consistency\": " << (options.depth_normal_consistency ? "true" : "false")
+    out << "{\n  \"benchmark\": \"patch_match\",\n  \"dataset\": \"" << dir
+        << "\",\n  \"device\": \"" << device << "\",\n  \"backend\": \""
+        << mvs::ToString(options.backend) << "\",\n  \"frames\": " << seq.size()
+        << ",\n  \"width\": " << seq.frames[0].camera.width
+        << ",\n  \"height\": " << seq.frames[0].camera.height
+        << ",\n  \"num_scales\": " << options.num_scales
+        << ",\n  \"num_planar_iterations\": " << options.num_planar_iterations
+        << ",\n  \"num_geom_iterations\": " << options.num_geom_iterations
+        << ",\n  \"depth_normal_consistency\": "
+        << (options.depth_normal_consistency ? "true" : "false")
         << ",\n  \"refine\": " << (options.refine ? "true" : "false")
         << ",\n  \"ms_per_frame\": " << wall_ms << ",\n  \"median_frame_ms\": " << median_ms
         << ",\n  \"stage_ms_per_frame\": {";
@@ -187,8 +200,8 @@ int Run(int argc, char** argv) {
       out << (first ? "" : ", ") << "\"" << name << "\": " << 1e3 * seconds / n;
       first = false;
     }
-    out << "},\n  \"dense\": " << MetricsJson(dense) << ",\n  \"mv_filtered\": " << MetricsJson(filtered)
-        << "\n}\n";
+    out << "},\n  \"dense\": " << MetricsJson(dense)
+        << ",\n  \"mv_filtered\": " << MetricsJson(filtered) << "\n}\n";
   }
   return 0;
 }

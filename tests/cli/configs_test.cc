@@ -1,5 +1,6 @@
-// The shipped configs are valid and stay in step with the Options structs: configs/default.yaml holds every
-// key of every section with exactly the structs' defaults, and configs/kitti.yaml reads without unknown keys.
+// The shipped configs are valid and stay in step with the Options structs: configs/default.yaml
+// holds every key of every section with exactly the structs' defaults, and configs/kitti.yaml reads
+// without unknown keys.
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -60,8 +61,8 @@ TEST(Configs, DefaultYamlHoldsEveryKeyWithTheStructDefaults) {
   EXPECT_EQ(sensors::CreateSeedProvider(config)->name(), "none");
   config.CheckNoUnusedKeys();
   EXPECT_EQ(Yaml(read), Yaml(AllOptions()));
-  // Every key is written out in the file (not just defaulted): each "key:" of the defaults' YAML appears in
-  // the file inside its section.
+  // Every key is written out in the file (not just defaulted): each "key:" of the defaults' YAML
+  // appears in the file inside its section.
   std::ifstream in(testing::SourceDir() + "/configs/default.yaml");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::istringstream lines(Yaml(AllOptions()));
@@ -79,7 +80,8 @@ TEST(Configs, DefaultYamlHoldsEveryKeyWithTheStructDefaults) {
     const size_t at = text.find("\n" + key + ":", begin);
     EXPECT_TRUE(at != std::string::npos && at < end) << section << "." << key << " missing";
   }
-  for (const char* name : {"dataset", "patch_match", "refine", "seeds", "fusion", "map", "export", "calib"}) {
+  for (const char* name :
+       {"dataset", "patch_match", "refine", "seeds", "fusion", "map", "export", "calib"}) {
     EXPECT_TRUE(config.Has(name)) << name;
   }
 }

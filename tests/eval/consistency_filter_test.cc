@@ -1,4 +1,5 @@
-// The multi-view consistency filter keeps a pixel only where enough source views agree on its depth.
+// The multi-view consistency filter keeps a pixel only where enough source views agree on its
+// depth.
 #include "urbanmvs/eval/consistency_filter.h"
 
 #include <gtest/gtest.h>
@@ -32,10 +33,11 @@ TEST(ConsistencyFilter, KeepsAgreeingPixelsAndDropsTheRest) {
   const ImageF ref = PlaneDepth(10, {0, 0, 0});
   const ImageF s1 = PlaneDepth(10, {0.5, 0, 0}), s2 = PlaneDepth(10, {-0.5, 0, 0.5});
   ImageF wrong = PlaneDepth(10.5, {0, 0, 1});  // 5% too far: disagrees
-  std::vector<DepthView> sources = {{&s1, cam, At({0.5, 0, 0})}, {&s2, cam, At({-0.5, 0, 0.5})},
-                                    {&wrong, cam, At({0, 0, 1})}};
+  std::vector<DepthView> sources = {
+      {&s1, cam, At({0.5, 0, 0})}, {&s2, cam, At({-0.5, 0, 0.5})}, {&wrong, cam, At({0, 0, 1})}};
   ImageU8 count;
-  const ImageF kept = FilterConsistentDepth({&ref, cam, At({0, 0, 0})}, sources, ConsistencyOptions(), &count);
+  const ImageF kept =
+      FilterConsistentDepth({&ref, cam, At({0, 0, 0})}, sources, ConsistencyOptions(), &count);
   // The centre sees all three views; two agree.
   EXPECT_EQ(count(32, 24), 2);
   EXPECT_FLOAT_EQ(kept(32, 24), 10.f);

@@ -1,4 +1,5 @@
-// The per-pixel cost against exact ground truth: the true plane must match better than a wrong depth.
+// The per-pixel cost against exact ground truth: the true plane must match better than a wrong
+// depth.
 #include <gtest/gtest.h>
 
 #include "frame_view_builder.h"
@@ -33,7 +34,8 @@ TEST(MatchingCost, TruePlaneMatches) {
     const Pose T = src.T_world_camera.inverse() * ref.T_world_camera;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) link.T_src_ref.R.m[3 * i + j] = T.linear()(i, j);
-    link.T_src_ref.t = {float(T.translation().x()), float(T.translation().y()), float(T.translation().z())};
+    link.T_src_ref.t = {float(T.translation().x()), float(T.translation().y()),
+                        float(T.translation().z())};
     task.sources.push_back(link);
     internal::SourceParts sp;
     sp.image = src.image.data();
@@ -70,8 +72,8 @@ TEST(MatchingCost, TruePlaneMatches) {
   }
   std::printf("facade pixels %d: mean cost true %.3f, +10%% depth %.3f, true better in %.1f%%\n", n,
               sum_true / n, sum_wrong / n, 100.0 * better / n);
-  // The rendered views agree to an NCC of ~0.8-0.85 on these grazing facades (bilateral weights keep few
-  // samples); the true plane must still win clearly.
+  // The rendered views agree to an NCC of ~0.8-0.85 on these grazing facades (bilateral weights
+  // keep few samples); the true plane must still win clearly.
   EXPECT_LT(sum_true / n, 0.25);
   EXPECT_LT(sum_true / n, 0.7 * sum_wrong / n);
   EXPECT_GT(better, 0.85 * n);

@@ -1,8 +1,9 @@
-// PatchMatch on real KITTI odometry 04 on the CPU at half resolution, under the BASELINES.md protocol:
-// frames 10-14 scored against their own LiDAR (occlusion-filtered), dense and after the multi-view consistency
-// filter. Frames 8-16 are reconstructed so that every scored frame has its protocol sources i-2 .. i+2.
-// The KITTI configuration includes the paper's Ref stage (the global refiner after every scale): on the GPU at
-// this resolution it lifts the mv-filtered completeness of frames 8-16 from 0.50 to 0.65 (docs/BENCHMARKS.md).
+// PatchMatch on real KITTI odometry 04 on the CPU at half resolution, under the BASELINES.md
+// protocol: frames 10-14 scored against their own LiDAR (occlusion-filtered), dense and after the
+// multi-view consistency filter. Frames 8-16 are reconstructed so that every scored frame has its
+// protocol sources i-2 .. i+2. The KITTI configuration includes the paper's Ref stage (the global
+// refiner after every scale): on the GPU at this resolution it lifts the mv-filtered completeness
+// of frames 8-16 from 0.50 to 0.65 (docs/BENCHMARKS.md).
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -49,7 +50,8 @@ TEST(PatchMatchKitti, HalfResolutionFrames10To14) {
   for (const Frame& f : seq.frames) poses.push_back(f.T_world_camera);
   std::vector<std::vector<int>> sources;
   for (const auto& s : mvs::SelectSourceViews(poses, options)) sources.push_back(s.sources);
-  for (int i = 2; i <= 6; ++i) EXPECT_EQ(sources[i], (std::vector<int>{i - 1, i + 1, i - 2, i + 2}));
+  for (int i = 2; i <= 6; ++i)
+    EXPECT_EQ(sources[i], (std::vector<int>{i - 1, i + 1, i - 2, i + 2}));
   std::vector<ImageF> depth;
   for (const DepthNormalMaps& m : maps) depth.push_back(m.depth);
   const eval::SequenceEvaluation q = eval::EvaluateSequence(seq, depth, sources, {2, 3, 4, 5, 6});

@@ -1,7 +1,8 @@
-// PatchMatch on the synthetic street against exact ground truth, stage by stage (ALGORITHM.md's schedule):
-// photometric only, + planar priors, + geometric consistency, + multi-scale, + depth-normal consistency.
-// Every number is the mean over three streets (street seed and PatchMatch seed both varied), evaluated on
-// the inner frames (the first and last frames see the road only in one direction).
+// PatchMatch on the synthetic street against exact ground truth, stage by stage (ALGORITHM.md's
+// schedule): photometric only, + planar priors, + geometric consistency, + multi-scale, +
+// depth-normal consistency. Every number is the mean over three streets (street seed and PatchMatch
+// seed both varied), evaluated on the inner frames (the first and last frames see the road only in
+// one direction).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -43,14 +44,15 @@ ImageF LocalStd(const ImageU8& grey) {
   return out;
 }
 
-// kAll: every pixel with ground truth. kParallax: the surfaces a multi-view method can resolve from this
-// motion: nearer than kParallaxDepth (the far end of the street sits at the focus of expansion) and not the
-// plain white wall. kTexturedFacade: street-side facades of kParallax with texture under the window.
+// kAll: every pixel with ground truth. kParallax: the surfaces a multi-view method can resolve from
+// this motion: nearer than kParallaxDepth (the far end of the street sits at the focus of
+// expansion) and not the plain white wall. kTexturedFacade: street-side facades of kParallax with
+// texture under the window.
 enum class Region { kAll, kParallax, kTexturedFacade, kPlainRoad };
 constexpr float kParallaxDepth = 30.f;
 
-bool InRegion(Region region, const sim::SyntheticStreet& street, const ImageF& texture, int f, int x,
-              int y) {
+bool InRegion(Region region, const sim::SyntheticStreet& street, const ImageF& texture, int f,
+              int x, int y) {
   const auto label = static_cast<Label>(street.labels[f](x, y));
   const bool parallax = street.depth[f](x, y) < kParallaxDepth && label != Label::kWallTextureless;
   switch (region) {
@@ -128,7 +130,8 @@ const std::map<std::string, std::map<Region, RegionError>>& StageErrors() {
         Timer timer;
         mvs::PatchMatch pm(o);
         const auto maps = pm.Run(street.sequence);
-        for (Region r : {Region::kAll, Region::kParallax, Region::kTexturedFacade, Region::kPlainRoad}) {
+        for (Region r :
+             {Region::kAll, Region::kParallax, Region::kTexturedFacade, Region::kPlainRoad}) {
           const RegionError e = Evaluate(maps, street, r);
           (*errors)[stage.name][r].abs_rel += e.abs_rel / kStreets;
           (*errors)[stage.name][r].outliers += e.outliers / kStreets;
@@ -140,7 +143,8 @@ const std::map<std::string, std::map<Region, RegionError>>& StageErrors() {
                 "textured facades", "plain road");
     for (const Stage& stage : kStages) {
       std::printf("%-14s", stage.name);
-      for (Region r : {Region::kAll, Region::kParallax, Region::kTexturedFacade, Region::kPlainRoad}) {
+      for (Region r :
+           {Region::kAll, Region::kParallax, Region::kTexturedFacade, Region::kPlainRoad}) {
         const RegionError& e = (*errors)[stage.name][r];
         std::printf("   %7.4f / %6.3f", e.abs_rel, e.outliers);
       }
@@ -161,8 +165,9 @@ TEST(PatchMatchSynthetic, PlanarPriorsCutTheErrorOnThePlainRoad) {
             0.7 * e.at("photometric").at(Region::kPlainRoad).abs_rel);
 }
 
-// Multi-scale estimation and geometric consistency (ACMM) exist for the weakly textured surfaces: there
-// they must cut the outliers by 30%; on all surfaces with parallax they must still reduce them.
+// Multi-scale estimation and geometric consistency (ACMM) exist for the weakly textured surfaces:
+// there they must cut the outliers by 30%; on all surfaces with parallax they must still reduce
+// them.
 TEST(PatchMatchSynthetic, MultiScaleAndGeometricConsistencyCutOutliers) {
   const auto& e = StageErrors();
   EXPECT_LT(e.at("+multi-scale").at(Region::kPlainRoad).outliers,

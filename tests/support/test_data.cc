@@ -31,7 +31,8 @@ std::string DataPath(const std::string& relative) {
 
 namespace {
 
-// Folders made by TempDir(), removed when the test process exits (kept if URBANMVS_KEEP_TEST_FILES is set).
+// Folders made by TempDir(), removed when the test process exits (kept if URBANMVS_KEEP_TEST_FILES
+// is set).
 std::vector<fs::path>& TempDirs() {
   static std::vector<fs::path> dirs;
   return dirs;
@@ -48,8 +49,8 @@ void RemoveTempDirs() {
 }  // namespace
 
 std::string TempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("urbanmvs_test_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("urbanmvs_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   if (TempDirs().empty()) std::atexit(RemoveTempDirs);

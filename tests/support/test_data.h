@@ -1,5 +1,6 @@
-// Where tests find the real KITTI samples: $URBANMVS_DATA, else ../shared/data beside the source tree.
-// Tests that need them call URBANMVS_REQUIRE_DATA(subdir) and are skipped (with the reason) when absent.
+// Where tests find the real KITTI samples: $URBANMVS_DATA, else ../shared/data beside the source
+// tree. Tests that need them call URBANMVS_REQUIRE_DATA(subdir) and are skipped (with the reason)
+// when absent.
 #pragma once
 
 #include <string>
@@ -8,7 +9,8 @@
 
 namespace urbanmvs::testing {
 
-// The repository's source tree (configs/, examples/): $URBANMVS_SOURCE_DIR, else the configured one.
+// The repository's source tree (configs/, examples/): $URBANMVS_SOURCE_DIR, else the configured
+// one.
 std::string SourceDir();
 // Root of the data folder (may not exist).
 std::string DataRoot();
@@ -20,9 +22,9 @@ std::string TempDir(const std::string& name);
 
 }  // namespace urbanmvs::testing
 
-#define URBANMVS_REQUIRE_DATA(var, relative)                                              \
-  const std::string var = ::urbanmvs::testing::DataPath(relative);                        \
-  if (var.empty()) {                                                                      \
+#define URBANMVS_REQUIRE_DATA(var, relative)                                                 \
+  const std::string var = ::urbanmvs::testing::DataPath(relative);                           \
+  if (var.empty()) {                                                                         \
     GTEST_SKIP() << "data not found: " << ::urbanmvs::testing::DataRoot() << "/" << relative \
-                 << " (set URBANMVS_DATA)";                                               \
+                 << " (set URBANMVS_DATA)";                                                  \
   }

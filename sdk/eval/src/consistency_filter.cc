@@ -3,10 +3,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "urbanmvs/hd/conversions.h"
-#include "urbanmvs/hd/reprojection.h"
 #include "urbanmvs/core/options.h"
 #include "urbanmvs/core/parallel.h"
+#include "urbanmvs/hd/conversions.h"
+#include "urbanmvs/hd/reprojection.h"
 
 namespace urbanmvs::eval {
 
@@ -27,7 +27,8 @@ ImageF FilterConsistentDepth(const DepthView& ref, const std::vector<DepthView>&
   std::vector<hd::Rigid> Ts;
   for (const DepthView& s : sources) {
     if (!s.depth->SameShape(s.camera.width, s.camera.height)) {
-      throw std::invalid_argument("FilterConsistentDepth: a source depth map does not match its camera");
+      throw std::invalid_argument(
+          "FilterConsistentDepth: a source depth map does not match its camera");
     }
     Ks.push_back(hd::ToIntrinsics(s.camera));
     Ts.push_back(hd::ToRigid(s.T_world_camera.inverse() * ref.T_world_camera));
@@ -41,8 +42,9 @@ ImageF FilterConsistentDepth(const DepthView& ref, const std::vector<DepthView>&
       int n = 0;
       for (size_t i = 0; i < sources.size(); ++i) {
         float back = 0.f;
-        const float e = hd::ReprojectionError(K0, Ks[i], Ts[i], sources[i].depth->data(),
-                                                static_cast<float>(x), static_cast<float>(y), d, &back);
+        const float e =
+            hd::ReprojectionError(K0, Ks[i], Ts[i], sources[i].depth->data(), static_cast<float>(x),
+                                  static_cast<float>(y), d, &back);
         if (e >= 0.f && e < options.max_reprojection &&
             std::abs(back - d) / d < options.max_relative_depth) {
           ++n;

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <vector>
 
-#include "urbanmvs/io/file_io.h"
 #include "json.h"
+#include "urbanmvs/io/file_io.h"
 
 namespace urbanmvs::eval {
 

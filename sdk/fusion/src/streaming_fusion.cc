@@ -10,11 +10,11 @@
 #include "byte_codec.h"
 #include "frame_check.h"
 #include "impl/fusion_impl.h"
-#include "urbanmvs/hd/conversions.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/parallel.h"
 #include "urbanmvs/core/timer.h"
+#include "urbanmvs/hd/conversions.h"
 
 namespace urbanmvs::fusion {
 namespace {

@@ -43,7 +43,8 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   file_ = std::fopen(temp_path_.c_str(), "wb");
   if (file_ == nullptr) {
     const int error = errno;
-    const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+    const fs::path dir =
+        fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
       throw InputError(path, "cannot write: folder " + dir.string() + " does not exist");

@@ -1,6 +1,7 @@
-// The primitives a PatchMatch backend provides. The schedule (which primitive runs when, for which frame and
-// level) lives in the pipeline and is the same for every backend; a backend only stores the per-frame maps
-// and runs the per-pixel code of impl/ over them, on threads (cpu/) or on the GPU (cuda/).
+// The primitives a PatchMatch backend provides. The schedule (which primitive runs when, for which
+// frame and level) lives in the pipeline and is the same for every backend; a backend only stores
+// the per-frame maps and runs the per-pixel code of impl/ over them, on threads (cpu/) or on the
+// GPU (cuda/).
 #pragma once
 
 #include <memory>
@@ -24,7 +25,7 @@ struct SourceLink {
 // What a primitive works on: one frame at one pyramid level, with its source views.
 struct LevelTask {
   int frame = 0;
-  int level = 0;  // 0 = full resolution
+  int level = 0;   // 0 = full resolution
   int worker = 0;  // the scheduler's worker running it (a backend may keep per-worker resources)
   hd::Intrinsics K;
   std::vector<SourceLink> sources;
@@ -44,22 +45,24 @@ class Backend {
 
   // Initial hypotheses at the coarsest level: seeds (depth 0 = none) or random; costs evaluated.
   virtual void Initialize(const LevelTask& task, const impl::SeedView& seeds, uint32_t step) = 0;
-  // Hypotheses at `task.level` from the frame's maps at task.level + 1 (joint bilateral upsampling); keeps
-  // the upsampled planes and costs for RestoreDetails() and releases the coarser level.
+  // Hypotheses at `task.level` from the frame's maps at task.level + 1 (joint bilateral
+  // upsampling); keeps the upsampled planes and costs for RestoreDetails() and releases the coarser
+  // level.
   virtual void Upsample(const LevelTask& task, const impl::UpsampleParams& params) = 0;
-  // `num_iterations` red-black iterations with pass parameters `pass` (iteration index counts up from
-  // pass.iteration). Geometric passes read the sources' depth published at `source_stage`.
+  // `num_iterations` red-black iterations with pass parameters `pass` (iteration index counts up
+  // from pass.iteration). Geometric passes read the sources' depth published at `source_stage`.
   virtual void Iterate(const LevelTask& task, impl::PassParams pass, int num_iterations,
                        int source_stage) = 0;
   virtual void RestoreDetails(const LevelTask& task, float margin) = 0;
   virtual std::vector<impl::SupportPoint> SupportPoints(const LevelTask& task, int cell,
                                                         float threshold) = 0;
-  // Per-pixel prior planes (depth 0 = none); pixels with cost >= threshold restart from their prior.
+  // Per-pixel prior planes (depth 0 = none); pixels with cost >= threshold restart from their
+  // prior.
   virtual void SetPriors(const LevelTask& task, const std::vector<impl::Plane>& priors,
                          float adopt_threshold) = 0;
   virtual void ClearPriors(const LevelTask& task) = 0;
-  // Per-pixel seed planes of this level (depth 0 = none), kept until the level is released: the seed
-  // prior of every pass. Pixels whose cost is >= adopt_threshold restart from their seed.
+  // Per-pixel seed planes of this level (depth 0 = none), kept until the level is released: the
+  // seed prior of every pass. Pixels whose cost is >= adopt_threshold restart from their seed.
   virtual void SetSeeds(const LevelTask& task, const std::vector<impl::Plane>& seeds,
                         float adopt_threshold) = 0;
   // A snapshot of the current depth for the neighbours' geometric passes.

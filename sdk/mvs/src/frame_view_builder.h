@@ -1,5 +1,6 @@
-// Backend-independent glue: assembling an impl::FrameView from a backend's raw pointers, the random-number
-// step of each pass, and the conversion between plane hypotheses and the public DepthNormalMaps.
+// Backend-independent glue: assembling an impl::FrameView from a backend's raw pointers, the
+// random-number step of each pass, and the conversion between plane hypotheses and the public
+// DepthNormalMaps.
 #pragma once
 
 #include <vector>

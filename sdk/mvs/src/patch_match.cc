@@ -41,8 +41,9 @@ ImageU8 DownsampleMask(const ImageU8& mask) {
   return out;
 }
 
-// Seeds at a level: per block of 2^level pixels, the seeded pixel nearest the block's centre. `depth` and
-// `normal` (3 per pixel) for the initialization; `planes` (depth 0 = none) for the seed prior.
+// Seeds at a level: per block of 2^level pixels, the seeded pixel nearest the block's centre.
+// `depth` and `normal` (3 per pixel) for the initialization; `planes` (depth 0 = none) for the seed
+// prior.
 void SeedsAtLevel(const SeedMap& seeds, int level, int width, int height, std::vector<float>* depth,
                   std::vector<float>* normal, std::vector<impl::Plane>* planes) {
   depth->assign(static_cast<size_t>(width) * height, 0.f);
@@ -87,7 +88,7 @@ struct PatchMatch::Impl {
 
   // Per-run state.
   const FrameSource* source = nullptr;
-  std::vector<Frame> info;                 // cameras and poses of all frames
+  std::vector<Frame> info;                          // cameras and poses of all frames
   std::vector<std::vector<PinholeCamera>> cameras;  // per frame, per level
   internal::StagePlan plan;
   std::map<int, SeedMap> seeds;            // frames loaded but not yet initialized
@@ -109,7 +110,8 @@ struct PatchMatch::Impl {
       internal::SourceLink link;
       link.frame = s;
       link.K = internal::ToIntrinsics(cameras[s][level]);
-      link.T_src_ref = internal::ToRigid(info[s].T_world_camera.inverse() * info[frame].T_world_camera);
+      link.T_src_ref =
+          internal::ToRigid(info[s].T_world_camera.inverse() * info[frame].T_world_camera);
       t.sources.push_back(link);
     }
     t.min_depth = static_cast<float>(options.min_depth);
@@ -121,8 +123,8 @@ struct PatchMatch::Impl {
     t.cost.num_view_samples = options.num_view_samples;
     const uint64_t seed = options.random_seed;
     t.key0 = static_cast<uint32_t>(seed) ^ (static_cast<uint32_t>(seed >> 32) * 0x9E3779B9u);
-    // Keyed by the frame's own number, not its position in this run: a run over a sub-range (a resumed
-    // reconstruction) draws the same numbers for the same frame.
+    // Keyed by the frame's own number, not its position in this run: a run over a sub-range (a
+    // resumed reconstruction) draws the same numbers for the same frame.
     t.key1 = static_cast<uint32_t>(info[frame].index) * 8u + static_cast<uint32_t>(level);
     return t;
   }
@@ -144,9 +146,11 @@ struct PatchMatch::Impl {
     plan = internal::StagePlan();
     plan.stages.push_back({Stage::kLoad, 0, 0, false, false});
     for (int level = options.num_scales - 1; level >= 0; --level) {
-      plan.stages.push_back({Stage::kPhotometric, level, 0, options.num_geom_iterations == 0, false});
+      plan.stages.push_back(
+          {Stage::kPhotometric, level, 0, options.num_geom_iterations == 0, false});
       for (int g = 1; g <= options.num_geom_iterations; ++g) {
-        plan.stages.push_back({Stage::kGeometric, level, g, g == options.num_geom_iterations, false});
+        plan.stages.push_back(
+            {Stage::kGeometric, level, g, g == options.num_geom_iterations, false});
       }
     }
     for (size_t i = 0; i + 1 < plan.stages.size(); ++i) {
@@ -168,7 +172,8 @@ struct PatchMatch::Impl {
       }
       if (plan.sources[i].empty()) {
         plan.skipped[i] = true;
-        LogWarning(StrCat("frame ", info[i].index, ": no source view with a usable baseline; not reconstructed"));
+        LogWarning(StrCat("frame ", info[i].index,
+                          ": no source view with a usable baseline; not reconstructed"));
       }
     }
   }
@@ -202,7 +207,8 @@ struct PatchMatch::Impl {
           SeedsAtLevel(it->second, stage.level, task.K.width, task.K.height, &depth, &normal,
                        &seed_planes);
         }
-        if (it != seeds.end() && (stage.level == 0 || options.seed_prior_sigma <= 0.f)) seeds.erase(it);
+        if (it != seeds.end() && (stage.level == 0 || options.seed_prior_sigma <= 0.f))
+          seeds.erase(it);
       }
       if (stage.level == coarsest) {
         impl::SeedView sv;
@@ -221,8 +227,9 @@ struct PatchMatch::Impl {
       }
       if (!seed_planes.empty() && options.seed_prior_sigma > 0.f) {
         // The seed prior of this level; at finer levels unreliable pixels restart from their seed.
-        backend->SetSeeds(task, seed_planes,
-                          stage.level == coarsest ? impl::kMaxCost + 1.f : options.support_cost_threshold);
+        backend->SetSeeds(
+            task, seed_planes,
+            stage.level == coarsest ? impl::kMaxCost + 1.f : options.support_cost_threshold);
       }
       backend->Synchronize(task);
       AddTime(&PatchMatchStats::initialize, timer.Seconds());
@@ -236,8 +243,8 @@ struct PatchMatch::Impl {
 
       if (options.num_planar_iterations > 0) {
         timer.Restart();
-        const auto support = backend->SupportPoints(task, options.support_cell_size,
-                                                    options.support_cost_threshold);
+        const auto support =
+            backend->SupportPoints(task, options.support_cell_size, options.support_cost_threshold);
         const auto priors =
             internal::RasterizePlanarPriors(support, task.K, task.min_depth, task.max_depth);
         backend->SetPriors(task, priors, options.support_cost_threshold);
@@ -288,7 +295,8 @@ struct PatchMatch::Impl {
     std::vector<ImageU8> pyramid{ToGrey(f.image)};
     std::vector<ImageU8> masks;
     if (f.HasMask()) {
-      if (!f.mask.SameShape(f.image)) throw InputError(f.name, "mask size differs from the image size");
+      if (!f.mask.SameShape(f.image))
+        throw InputError(f.name, "mask size differs from the image size");
       masks.push_back(BinaryMask(f.mask));
     }
     for (int l = 1; l < options.num_scales; ++l) {
@@ -340,7 +348,8 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
     Frame f = frames.Info(i);
     std::string error;
     if (!f.camera.Check(&error)) throw InputError(f.name, "bad camera: " + error);
-    if (!IsValidPose(f.T_world_camera, 1e-4)) throw InputError(f.name, "pose is not a valid rigid transform");
+    if (!IsValidPose(f.T_world_camera, 1e-4))
+      throw InputError(f.name, "pose is not a valid rigid transform");
     if (f.camera.width < min_size || f.camera.height < min_size) {
       throw InputError(f.name, StrCat("image ", f.camera.width, "x", f.camera.height,
                                       " is too small for ", m.options.num_scales, " scales"));
@@ -383,7 +392,8 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
 std::vector<DepthNormalMaps> PatchMatch::Run(const Sequence& sequence, const SeedFunction& seeds) {
   std::vector<DepthNormalMaps> out(sequence.frames.size());
   SequenceFrameSource source(sequence);
-  Run(source, [&](int frame, DepthNormalMaps&& maps) { out[frame] = std::move(maps); }, seeds);
+  Run(
+      source, [&](int frame, DepthNormalMaps&& maps) { out[frame] = std::move(maps); }, seeds);
   return out;
 }
 

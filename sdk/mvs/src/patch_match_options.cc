@@ -6,8 +6,10 @@ namespace urbanmvs::mvs {
 
 const char* ToString(Backend backend) {
   switch (backend) {
-    case Backend::kCpu: return "cpu";
-    case Backend::kCuda: return "cuda";
+    case Backend::kCpu:
+      return "cpu";
+    case Backend::kCuda:
+      return "cuda";
   }
   return "unknown";
 }
@@ -43,7 +45,8 @@ bool PatchMatchOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION(bad_threshold > good_threshold && bad_threshold <= 2.f, bad_threshold,
                         "must be in (good_threshold, 2]");
   URBANMVS_CHECK_OPTION_GE(num_view_samples, 1);
-  URBANMVS_CHECK_OPTION(perturbation > 0.f && perturbation < 1.f, perturbation, "must be in (0, 1)");
+  URBANMVS_CHECK_OPTION(perturbation > 0.f && perturbation < 1.f, perturbation,
+                        "must be in (0, 1)");
   URBANMVS_CHECK_OPTION(support_cost_threshold > 0.f && support_cost_threshold < 2.f,
                         support_cost_threshold, "must be in (0, 2)");
   URBANMVS_CHECK_OPTION_GE(support_cell_size, 1);

@@ -106,8 +106,9 @@ void StageScheduler::Worker(int worker) {
 }
 
 void StageScheduler::AfterStage(int frame) {
-  // Publications of the sources of `frame` that no user reads anymore: a geometric stage k of user u reads
-  // the source's publication of stage k - 1, so it is dead once every user has done stage k.
+  // Publications of the sources of `frame` that no user reads anymore: a geometric stage k of user
+  // u reads the source's publication of stage k - 1, so it is dead once every user has done stage
+  // k.
   auto collect = [&](int s) {
     while (published_low_[s] < num_stages_) {
       const int p = published_low_[s];

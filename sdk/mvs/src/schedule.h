@@ -1,10 +1,11 @@
-// The stage graph of a PatchMatch run. Every frame goes through the same list of stages; a stage may need
-// other frames (its sources) to have reached a given stage first. The scheduler below runs the stages of
-// all frames on W workers, admits frames in order only when no stage is ready (a sliding window), and
-// retires frames in order once no other frame needs them. The window is bounded: beyond the frames that
-// the dependencies can reach from the oldest live frame (source offset x (geometric stages + 1)) plus one
-// per worker, a frame is admitted only when nothing runs and nothing is ready, so an idle worker waits
-// for the running stages instead of loading frames far ahead.
+// The stage graph of a PatchMatch run. Every frame goes through the same list of stages; a stage
+// may need other frames (its sources) to have reached a given stage first. The scheduler below runs
+// the stages of all frames on W workers, admits frames in order only when no stage is ready (a
+// sliding window), and retires frames in order once no other frame needs them. The window is
+// bounded: beyond the frames that the dependencies can reach from the oldest live frame (source
+// offset x (geometric stages + 1)) plus one per worker, a frame is admitted only when nothing runs
+// and nothing is ready, so an idle worker waits for the running stages instead of loading frames
+// far ahead.
 #pragma once
 
 #include <condition_variable>
@@ -18,10 +19,10 @@ namespace urbanmvs::mvs::internal {
 struct Stage {
   enum Kind { kLoad, kPhotometric, kGeometric };
   Kind kind = kLoad;
-  int level = 0;           // pyramid level (0 = finest)
-  int geom_index = 0;      // 1..N_geom for geometric stages
-  bool ends_level = false; // the refiner runs at the end of this stage
-  bool publish = false;    // the next stage is geometric: publish the depth for the neighbours
+  int level = 0;            // pyramid level (0 = finest)
+  int geom_index = 0;       // 1..N_geom for geometric stages
+  bool ends_level = false;  // the refiner runs at the end of this stage
+  bool publish = false;     // the next stage is geometric: publish the depth for the neighbours
 };
 
 struct StagePlan {
@@ -32,9 +33,9 @@ struct StagePlan {
 
 class StageScheduler {
  public:
-  // run(frame, stage_index, worker): executes one stage. retire(frame): the frame is done and no other
-  // frame needs it anymore (called in frame order, never concurrently). unpublish(frame, stage): no frame
-  // reads the depth the frame published at that stage anymore.
+  // run(frame, stage_index, worker): executes one stage. retire(frame): the frame is done and no
+  // other frame needs it anymore (called in frame order, never concurrently). unpublish(frame,
+  // stage): no frame reads the depth the frame published at that stage anymore.
   struct Callbacks {
     std::function<void(int frame, int stage, int worker)> run;
     std::function<void(int frame)> retire;
@@ -59,9 +60,9 @@ class StageScheduler {
   std::vector<int> done_;                // stages completed per frame
   std::vector<bool> running_;
   std::vector<bool> retired_;
-  std::vector<int> published_low_;       // lowest stage whose publication may still be alive
-  int admitted_ = 0;                     // frames [0, admitted_) may run
-  int window_ = 1;                       // frames alive beyond which admission waits (see above)
+  std::vector<int> published_low_;  // lowest stage whose publication may still be alive
+  int admitted_ = 0;                // frames [0, admitted_) may run
+  int window_ = 1;                  // frames alive beyond which admission waits (see above)
   int num_running_ = 0;
   int next_retire_ = 0;
   bool retiring_ = false;

@@ -1,5 +1,5 @@
-// The CPU backend: the reference the tests trust. Maps live in std::vectors; every primitive is a ParallelFor
-// over image rows calling the shared per-pixel code of impl/.
+// The CPU backend: the reference the tests trust. Maps live in std::vectors; every primitive is a
+// ParallelFor over image rows calling the shared per-pixel code of impl/.
 #include <map>
 #include <mutex>
 
@@ -118,11 +118,15 @@ class CpuBackend final : public Backend {
     const int cw = (task.K.width + cell - 1) / cell, ch = (task.K.height + cell - 1) / cell;
     std::vector<impl::SupportPoint> cells(static_cast<size_t>(cw) * ch);
     std::vector<uint8_t> found(cells.size(), 0);
-    ParallelFor(0, ch, [&](int cy) {
-      for (int cx = 0; cx < cw; ++cx) {
-        found[cy * cw + cx] = impl::CellSupportPoint(view, cx, cy, cell, threshold, &cells[cy * cw + cx]);
-      }
-    }, num_threads_);
+    ParallelFor(
+        0, ch,
+        [&](int cy) {
+          for (int cx = 0; cx < cw; ++cx) {
+            found[cy * cw + cx] =
+                impl::CellSupportPoint(view, cx, cy, cell, threshold, &cells[cy * cw + cx]);
+          }
+        },
+        num_threads_);
     std::vector<impl::SupportPoint> out;
     for (size_t i = 0; i < cells.size(); ++i) {
       if (found[i]) out.push_back(cells[i]);
@@ -218,9 +222,12 @@ class CpuBackend final : public Backend {
 
   template <typename Fn>
   void ForEachPixel(const LevelTask& task, Fn&& fn) {
-    ParallelFor(0, task.K.height, [&](int y) {
-      for (int x = 0; x < task.K.width; ++x) fn(x, y);
-    }, num_threads_);
+    ParallelFor(
+        0, task.K.height,
+        [&](int y) {
+          for (int x = 0; x < task.K.width; ++x) fn(x, y);
+        },
+        num_threads_);
   }
 
   CpuLevel& Allocate(const LevelTask& task) {
@@ -247,7 +254,7 @@ class CpuBackend final : public Backend {
     std::lock_guard<std::mutex> lock(mutex_);
     const CpuFrame& f = frames_.at(frame);
     return level < static_cast<int>(f.masks.size()) && !f.masks[level].empty() ? &f.masks[level]
-                                                                                : nullptr;
+                                                                               : nullptr;
   }
 
   impl::FrameView View(const LevelTask& task, CpuLevel& level, int source_stage) {
@@ -256,9 +263,10 @@ class CpuBackend final : public Backend {
     const CpuFrame& ref = frames_.at(task.frame);
     parts.ref_image = ref.pyramid.at(task.level).data();
     parts.ref_pitch = task.K.width;
-    parts.ref_mask = task.level < static_cast<int>(ref.masks.size()) && !ref.masks[task.level].empty()
-                         ? ref.masks[task.level].data()
-                         : nullptr;
+    parts.ref_mask =
+        task.level < static_cast<int>(ref.masks.size()) && !ref.masks[task.level].empty()
+            ? ref.masks[task.level].data()
+            : nullptr;
     for (const SourceLink& s : task.sources) {
       const CpuFrame& src = frames_.at(s.frame);
       SourceParts sp;
@@ -282,7 +290,8 @@ class CpuBackend final : public Backend {
   }
 
   int num_threads_;
-  std::mutex mutex_;  // guards the maps' structure (the arrays themselves belong to one task at a time)
+  std::mutex
+      mutex_;  // guards the maps' structure (the arrays themselves belong to one task at a time)
   std::map<int, CpuFrame> frames_;
 };
 

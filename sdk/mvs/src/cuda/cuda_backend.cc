@@ -1,9 +1,9 @@
-// The CUDA backend: the same primitives as the CPU backend, each a kernel (patch_match_kernels.cu) over the
-// pixels of one frame at one level calling the shared per-pixel code of impl/. Memory layout on the device,
-// per frame and level: images as pitched 8-bit buffers; planes as float4 {nx, ny, nz, depth}, costs float,
-// views uint32, all row-major width * height.
-// Each scheduler worker owns a stream; a task's kernels run on its worker's stream and the task ends with a
-// stream synchronization, so frames finished by one worker are complete for all others.
+// The CUDA backend: the same primitives as the CPU backend, each a kernel (patch_match_kernels.cu)
+// over the pixels of one frame at one level calling the shared per-pixel code of impl/. Memory
+// layout on the device, per frame and level: images as pitched 8-bit buffers; planes as float4 {nx,
+// ny, nz, depth}, costs float, views uint32, all row-major width * height. Each scheduler worker
+// owns a stream; a task's kernels run on its worker's stream and the task ends with a stream
+// synchronization, so frames finished by one worker are complete for all others.
 #include <cuda_runtime.h>
 
 #include <map>
@@ -34,7 +34,7 @@ struct CudaLevel {
 
 struct CudaFrame {
   std::vector<DeviceImageU8> pyramid;
-  std::vector<ImageU8> host_pyramid;  // the refiner's guide images on the host path
+  std::vector<ImageU8> host_pyramid;         // the refiner's guide images on the host path
   std::vector<DeviceBuffer<uint8_t>> masks;  // empty = no mask
   std::map<int, CudaLevel> levels;
   std::map<int, DeviceBuffer<float>> published;
@@ -43,7 +43,8 @@ struct CudaFrame {
 class CudaBackend final : public Backend {
  public:
   explicit CudaBackend(const PatchMatchOptions& options)
-      : kernels_(options.cuda_exact_arithmetic ? kernels::ExactKernels() : kernels::DefaultKernels()) {
+      : kernels_(options.cuda_exact_arithmetic ? kernels::ExactKernels()
+                                               : kernels::DefaultKernels()) {
     gpu::RequireCudaDevice();
     // Keep freed blocks in the pool: frames come and go with the same sizes.
     cudaMemPool_t pool;
@@ -147,7 +148,8 @@ class CudaBackend final : public Backend {
     CudaLevel& level = Level(task);
     if (level.upsampled.empty()) return;
     const impl::FrameView view = View(task, level, -1);
-    kernels_.restore_details(view, level.upsampled.data(), level.upsampled_costs.data(), margin, stream);
+    kernels_.restore_details(view, level.upsampled.data(), level.upsampled_costs.data(), margin,
+                             stream);
     level.upsampled = DeviceBuffer<impl::Plane>();
     level.upsampled_costs = DeviceBuffer<float>();
   }
@@ -188,7 +190,9 @@ class CudaBackend final : public Backend {
     UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));  // `priors` (host) and `adopted` die here
   }
 
-  void ClearPriors(const LevelTask& task) override { Level(task).priors = DeviceBuffer<impl::Plane>(); }
+  void ClearPriors(const LevelTask& task) override {
+    Level(task).priors = DeviceBuffer<impl::Plane>();
+  }
 
   void SetSeeds(const LevelTask& task, const std::vector<impl::Plane>& seeds,
                 float adopt_threshold) override {
@@ -241,7 +245,8 @@ class CudaBackend final : public Backend {
       }
     }
     UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
-    return ToMaps(task, planes.data(), costs.data(), views.data(), mask.empty() ? nullptr : mask.data());
+    return ToMaps(task, planes.data(), costs.data(), views.data(),
+                  mask.empty() ? nullptr : mask.data());
   }
 
   void Upload(const LevelTask& task, const DepthNormalMaps& maps) override {
@@ -343,7 +348,8 @@ class CudaBackend final : public Backend {
     parts.ref_image = image.data();
     parts.ref_pitch = static_cast<int>(image.pitch());
     parts.ref_texture = image.texture();
-    parts.ref_mask = task.level < static_cast<int>(ref.masks.size()) ? ref.masks[task.level].data() : nullptr;
+    parts.ref_mask =
+        task.level < static_cast<int>(ref.masks.size()) ? ref.masks[task.level].data() : nullptr;
     for (const SourceLink& s : task.sources) {
       const CudaFrame& src = frames_.at(s.frame);
       const DeviceImageU8& simg = src.pyramid.at(task.level);
@@ -351,7 +357,8 @@ class CudaBackend final : public Backend {
       sp.image = simg.data();
       sp.pitch = static_cast<int>(simg.pitch());
       sp.texture = simg.texture();
-      sp.mask = task.level < static_cast<int>(src.masks.size()) ? src.masks[task.level].data() : nullptr;
+      sp.mask =
+          task.level < static_cast<int>(src.masks.size()) ? src.masks[task.level].data() : nullptr;
       if (source_stage >= 0) {
         const auto it = src.published.find(source_stage);
         sp.depth = it != src.published.end() ? it->second.data() : nullptr;

@@ -1,8 +1,9 @@
 // The PatchMatch kernels: one thread per pixel, each calling the shared per-pixel code of impl/.
-// Thread blocks are 32 x 4; checkerboard passes map thread x to every other pixel of a row. The reference
-// patch of each thread lives in shared memory in a strided layout (StridedRefPatch) to keep registers for the
-// per-view costs. This file builds the default kernel set; patch_match_kernels_exact.cu builds it again with
-// UMVS_EXACT_ARITHMETIC (and --fmad=false) as the set that is bit-identical to the CPU backend.
+// Thread blocks are 32 x 4; checkerboard passes map thread x to every other pixel of a row. The
+// reference patch of each thread lives in shared memory in a strided layout (StridedRefPatch) to
+// keep registers for the per-view costs. This file builds the default kernel set;
+// patch_match_kernels_exact.cu builds it again with UMVS_EXACT_ARITHMETIC (and --fmad=false) as the
+// set that is bit-identical to the CPU backend.
 #ifndef UMVS_KERNEL_SET_NAME
 #define UMVS_KERNEL_SET_NAME DefaultKernels
 #endif
@@ -67,8 +68,8 @@ __global__ void RestoreKernel(impl::FrameView f, const impl::Plane* upsampled, c
   impl::RestoreDetail(f, upsampled, costs, margin, y * f.K0.width + x);
 }
 
-__global__ void SupportKernel(impl::FrameView f, int cell, float threshold, int cells_x, int cells_y,
-                              impl::SupportPoint* points, uint8_t* found) {
+__global__ void SupportKernel(impl::FrameView f, int cell, float threshold, int cells_x,
+                              int cells_y, impl::SupportPoint* points, uint8_t* found) {
   const int cx = blockIdx.x * blockDim.x + threadIdx.x;
   const int cy = blockIdx.y * blockDim.y + threadIdx.y;
   if (cx >= cells_x || cy >= cells_y) return;
@@ -100,8 +101,10 @@ void Configure() {
                                        static_cast<int>(kPatchSharedBytes)));
 }
 
-void Initialize(const impl::FrameView& f, const impl::SeedView& seeds, uint32_t step, cudaStream_t stream) {
-  InitializeKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0, stream>>>(f, seeds, step);
+void Initialize(const impl::FrameView& f, const impl::SeedView& seeds, uint32_t step,
+                cudaStream_t stream) {
+  InitializeKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0, stream>>>(
+      f, seeds, step);
   UMVS_CUDA_CHECK_LAUNCH();
 }
 
@@ -121,7 +124,8 @@ void Upsample(const impl::FrameView& f, const impl::UpsampleParams& up, cudaStre
 }
 
 void Update(const impl::FrameView& f, const impl::PassParams& pass, cudaStream_t stream) {
-  const dim3 grid(((f.K0.width + 1) / 2 + kBlockX - 1) / kBlockX, (f.K0.height + kBlockY - 1) / kBlockY);
+  const dim3 grid(((f.K0.width + 1) / 2 + kBlockX - 1) / kBlockX,
+                  (f.K0.height + kBlockY - 1) / kBlockY);
   if (f.num_sources <= 4) {
     UpdateKernel<4><<<grid, dim3(kBlockX, kBlockY), kPatchSharedBytes, stream>>>(f, pass);
   } else {
@@ -130,22 +134,22 @@ void Update(const impl::FrameView& f, const impl::PassParams& pass, cudaStream_t
   UMVS_CUDA_CHECK_LAUNCH();
 }
 
-void RestoreDetails(const impl::FrameView& f, const impl::Plane* upsampled, const float* costs, float margin,
-                    cudaStream_t stream) {
-  RestoreKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0, stream>>>(f, upsampled, costs,
-                                                                                          margin);
+void RestoreDetails(const impl::FrameView& f, const impl::Plane* upsampled, const float* costs,
+                    float margin, cudaStream_t stream) {
+  RestoreKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0, stream>>>(
+      f, upsampled, costs, margin);
   UMVS_CUDA_CHECK_LAUNCH();
 }
 
 void SupportPoints(const impl::FrameView& f, int cell, float threshold, int cells_x, int cells_y,
                    impl::SupportPoint* points, uint8_t* found, cudaStream_t stream) {
-  SupportKernel<<<PixelGrid(cells_x, cells_y), dim3(kBlockX, kBlockY), 0, stream>>>(f, cell, threshold, cells_x,
-                                                                                   cells_y, points, found);
+  SupportKernel<<<PixelGrid(cells_x, cells_y), dim3(kBlockX, kBlockY), 0, stream>>>(
+      f, cell, threshold, cells_x, cells_y, points, found);
   UMVS_CUDA_CHECK_LAUNCH();
 }
 
-void AdoptPriors(const impl::FrameView& f, const impl::Plane* priors, float threshold, uint8_t* adopted,
-                 cudaStream_t stream) {
+void AdoptPriors(const impl::FrameView& f, const impl::Plane* priors, float threshold,
+                 uint8_t* adopted, cudaStream_t stream) {
   AdoptPriorKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0, stream>>>(
       f, priors, threshold, adopted);
   UMVS_CUDA_CHECK_LAUNCH();
@@ -159,7 +163,7 @@ void DepthOfPlanes(const impl::Plane* planes, float* depth, int n, cudaStream_t 
 }  // namespace
 
 const KernelSet& UMVS_KERNEL_SET_NAME() {
-  static const KernelSet set = {Configure,      Initialize,    InitializeCost, Upsample, Update,
+  static const KernelSet set = {Configure,      Initialize,    InitializeCost, Upsample,     Update,
                                 RestoreDetails, SupportPoints, AdoptPriors,    DepthOfPlanes};
   return set;
 }

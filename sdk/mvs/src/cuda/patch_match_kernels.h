@@ -19,19 +19,22 @@ struct KernelSet {
   void (*upsample)(const impl::FrameView& f, const impl::UpsampleParams& up, cudaStream_t stream);
   // One checkerboard pass: the pixels of colour pass.color.
   void (*update)(const impl::FrameView& f, const impl::PassParams& pass, cudaStream_t stream);
-  void (*restore_details)(const impl::FrameView& f, const impl::Plane* upsampled, const float* costs,
-                          float margin, cudaStream_t stream);
-  void (*support_points)(const impl::FrameView& f, int cell, float threshold, int cells_x, int cells_y,
-                         impl::SupportPoint* points, uint8_t* found, cudaStream_t stream);
+  void (*restore_details)(const impl::FrameView& f, const impl::Plane* upsampled,
+                          const float* costs, float margin, cudaStream_t stream);
+  void (*support_points)(const impl::FrameView& f, int cell, float threshold, int cells_x,
+                         int cells_y, impl::SupportPoint* points, uint8_t* found,
+                         cudaStream_t stream);
   // Pixels whose cost is >= threshold restart from `priors` (the planar priors or the seeds).
   void (*adopt_priors)(const impl::FrameView& f, const impl::Plane* priors, float threshold,
                        uint8_t* adopted, cudaStream_t stream);
   void (*depth_of_planes)(const impl::Plane* planes, float* depth, int n, cudaStream_t stream);
 };
 
-// Texture-unit interpolation, fused multiply-adds and the hardware's fast exp/log: the production kernels.
+// Texture-unit interpolation, fused multiply-adds and the hardware's fast exp/log: the production
+// kernels.
 const KernelSet& DefaultKernels();
-// Bit-identical to the CPU backend (software interpolation, no fused multiply-add), about 3x slower.
+// Bit-identical to the CPU backend (software interpolation, no fused multiply-add), about 3x
+// slower.
 const KernelSet& ExactKernels();
 
 }  // namespace urbanmvs::mvs::internal::kernels

@@ -1,7 +1,7 @@
 // Reading 8-bit grey images from the per-pixel code. Intensities are returned in 0..255 as floats.
 // Bilinear interpolation: in software (clamp-to-edge) on the CPU and in the CUDA kernels built with
-// UMVS_EXACT_ARITHMETIC (bit-identical to the CPU); through the texture unit (8-bit interpolation weights)
-// in the default CUDA kernels, which is about 3x faster.
+// UMVS_EXACT_ARITHMETIC (bit-identical to the CPU); through the texture unit (8-bit interpolation
+// weights) in the default CUDA kernels, which is about 3x faster.
 #pragma once
 
 #include "urbanmvs/hd/hd.h"
@@ -9,7 +9,6 @@
 #if defined(__CUDACC__)
 #include <cuda_runtime.h>
 #endif
-
 
 namespace urbanmvs::mvs::impl {
 
@@ -36,8 +35,8 @@ struct ImageSampler {
 #else
     const float fu = floorf(u), fv = floorf(v);
     const float a = u - fu, b = v - fv;
-    // The bounds are tested on the floats: a huge or infinite coordinate would overflow the int (and a
-    // NaN fails every comparison, so it takes the clamped path).
+    // The bounds are tested on the floats: a huge or infinite coordinate would overflow the int
+    // (and a NaN fails every comparison, so it takes the clamped path).
     if (fu >= 0.f && fv >= 0.f && fu < static_cast<float>(width - 1) &&
         fv < static_cast<float>(height - 1)) {
       const int x0 = static_cast<int>(fu), y0 = static_cast<int>(fv);

@@ -1,16 +1,18 @@
-// The per-pixel math of PatchMatch MVS, shared by the CPU backend (loops in cpu/) and the CUDA kernels
-// (cuda/). One copy: every formula of ALGORITHM.md ("PatchMatch core", "planar priors", "geometric
-// consistency", "depth-normal consistency") lives here and only here.
+// The per-pixel math of PatchMatch MVS, shared by the CPU backend (loops in cpu/) and the CUDA
+// kernels (cuda/). One copy: every formula of ALGORITHM.md ("PatchMatch core", "planar priors",
+// "geometric consistency", "depth-normal consistency") lives here and only here.
 //
-// Memory layout (both backends): one frame at one pyramid level, row-major arrays of width * height:
-//   planes  Plane {nx, ny, nz, depth}: unit normal in the reference camera frame (facing the camera) and the
+// Memory layout (both backends): one frame at one pyramid level, row-major arrays of width *
+// height:
+//   planes  Plane {nx, ny, nz, depth}: unit normal in the reference camera frame (facing the
+//   camera) and the
 //           z-depth at this pixel; 16 bytes, the layout of a CUDA float4.
 //   costs   aggregated photometric cost (1 - NCC, in [0, 2]) of the current hypothesis.
 //   views   bitmask of the source views selected for the pixel by the last evaluation.
 //   priors  optional planar prior per pixel (depth 0 = none).
 //   seeds   optional seed plane per pixel at this level (depth 0 = none): the seed prior.
-// A red-black update writes only pixels of one colour ((x + y) % 2 == colour) and reads only pixels of the
-// other colour, so the result does not depend on the order in which pixels are processed.
+// A red-black update writes only pixels of one colour ((x + y) % 2 == colour) and reads only pixels
+// of the other colour, so the result does not depend on the order in which pixels are processed.
 #pragma once
 
 #include "impl/image_sampler_impl.h"
@@ -46,13 +48,13 @@ UMVS_HD Plane MakePlane(Vec3f n, float depth) { return {n.x, n.y, n.z, depth}; }
 
 // Constants of the cost and of view selection (PatchMatchOptions, ALGORITHM.md defaults).
 struct CostParams {
-  float sigma_spatial = 5.f;     // bilateral weight, pixels
-  float sigma_color = 3.f;       // bilateral weight, intensity (0..255)
-  float min_variance = 1e-5f;    // below: the patch has no texture, cost = kMaxCost
-  float good_threshold = 0.8f;   // tau(t) = good_threshold * exp(-t^2 / good_decay)
+  float sigma_spatial = 5.f;    // bilateral weight, pixels
+  float sigma_color = 3.f;      // bilateral weight, intensity (0..255)
+  float min_variance = 1e-5f;   // below: the patch has no texture, cost = kMaxCost
+  float good_threshold = 0.8f;  // tau(t) = good_threshold * exp(-t^2 / good_decay)
   float good_decay = 90.f;
   float bad_threshold = 1.2f;
-  int num_view_samples = 15;     // Monte-Carlo draws of the view selection
+  int num_view_samples = 15;  // Monte-Carlo draws of the view selection
   float view_prior_selected = 0.9f;
   float view_prior_other = 0.1f;
 };
@@ -64,14 +66,15 @@ struct SourceView {
   Mat3f A;          // K_i R_i K0^-1 (plane-induced homography: H = A - b c^T / delta)
   Vec3f b;          // K_i t_i
   Rigid T_src_ref;  // X_i = R X_0 + t
-  const float* depth = nullptr;  // the view's depth at this level from the previous pass (geometric terms)
+  // The view's depth at this level from the previous pass (geometric terms).
+  const float* depth = nullptr;
 };
 
 // The homography parts of a source view: A = K_s R K0^-1 and b = K_s t for X_s = R X_0 + t.
 inline void SetSourceGeometry(SourceView& s, const Intrinsics& K0, const Intrinsics& Ks,
                               const Rigid& T_src_ref) {
-  const Mat3f K0_inv{{1.f / K0.fx, 0.f, -K0.cx / K0.fx, 0.f, 1.f / K0.fy, -K0.cy / K0.fy, 0.f, 0.f,
-                      1.f}};
+  const Mat3f K0_inv{
+      {1.f / K0.fx, 0.f, -K0.cx / K0.fx, 0.f, 1.f / K0.fy, -K0.cy / K0.fy, 0.f, 0.f, 1.f}};
   const Mat3f Kmat{{Ks.fx, 0.f, Ks.cx, 0.f, Ks.fy, Ks.cy, 0.f, 0.f, 1.f}};
   s.K = Ks;
   s.T_src_ref = T_src_ref;
@@ -79,7 +82,8 @@ inline void SetSourceGeometry(SourceView& s, const Intrinsics& K0, const Intrins
   s.b = Kmat * T_src_ref.t;
 }
 
-// Everything one pixel update reads and writes. Trivially copyable: passed by value to CUDA kernels.
+// Everything one pixel update reads and writes. Trivially copyable: passed by value to CUDA
+// kernels.
 struct FrameView {
   ImageSampler ref;
   const uint8_t* ref_mask = nullptr;  // optional, 0 = not reconstructed
@@ -98,20 +102,20 @@ struct FrameView {
 
 // What changes from one checkerboard pass to the next.
 struct PassParams {
-  int iteration = 0;       // t within the level (view-selection threshold tau(t), perturbation)
-  int color = 0;           // update pixels with (x + y) % 2 == color
-  uint32_t step = 0;       // unique per pass: random-number counter
+  int iteration = 0;           // t within the level (view-selection threshold tau(t), perturbation)
+  int color = 0;               // update pixels with (x + y) % 2 == color
+  uint32_t step = 0;           // unique per pass: random-number counter
   float perturbation = 0.02f;  // relative depth perturbation; normals by perturbation * pi rad
   bool planar = false;         // ACMP planar prior term
   float sigma_depth = 1.f;     // metres
-  float sigma_angle = 0.0873f; // radians (5 degrees)
-  bool geometric = false;      // reprojection term lambda_rep * min(err, tau)
+  float sigma_angle = 0.0873f;  // radians (5 degrees)
+  bool geometric = false;       // reprojection term lambda_rep * min(err, tau)
   float lambda_rep = 0.1f;
-  float tau = 2.f;             // pixels
-  bool consistency = false;    // depth-normal consistency term lambda_cons * L_cons
+  float tau = 2.f;           // pixels
+  bool consistency = false;  // depth-normal consistency term lambda_cons * L_cons
   float lambda_cons = 0.1f;
-  float seed_sigma = 0.05f;    // relative depth: width of the seed prior (seeded pixels, every pass)
-  float seed_weight = 1.f;     // weight of the seed prior's log term (ACMP's planar prior: 1)
+  float seed_sigma = 0.05f;  // relative depth: width of the seed prior (seeded pixels, every pass)
+  float seed_weight = 1.f;   // weight of the seed prior's log term (ACMP's planar prior: 1)
 };
 
 // ---------------------------------------------------------------------------------------------------
@@ -122,7 +126,8 @@ UMVS_HD bool DepthInRange(const FrameView& f, float depth) {
   return depth >= f.min_depth && depth <= f.max_depth;
 }
 
-// Depth at pixel (u, v) of the plane through `depth_q * ray_q` with normal n; 0 if the ray misses it.
+// Depth at pixel (u, v) of the plane through `depth_q * ray_q` with normal n; 0 if the ray misses
+// it.
 UMVS_HD float PlaneDepthAt(Vec3f n, float depth_q, Vec3f ray_q, Vec3f ray_p) {
   const float denom = hd::Dot(n, ray_p);
   if (denom >= -1e-6f) return 0.f;
@@ -142,7 +147,8 @@ UMVS_HD Vec3f RandomNormal(Vec3f ray, hd::RandomStream& rng) {
   return n;
 }
 
-// n rotated by random angles in [-max_angle, max_angle] about each axis (small-angle), still facing the camera.
+// n rotated by random angles in [-max_angle, max_angle] about each axis (small-angle), still facing
+// the camera.
 UMVS_HD Vec3f PerturbNormal(Vec3f n, Vec3f ray, float max_angle, hd::RandomStream& rng) {
   const Vec3f a{max_angle * (2.f * rng.Uniform() - 1.f), max_angle * (2.f * rng.Uniform() - 1.f),
                 max_angle * (2.f * rng.Uniform() - 1.f)};
@@ -154,10 +160,10 @@ UMVS_HD Vec3f PerturbNormal(Vec3f n, Vec3f ray, float max_angle, hd::RandomStrea
 // Bilateral-weighted NCC
 // ---------------------------------------------------------------------------------------------------
 
-// The reference side of the matching window, computed once per pixel update: bilateral weights w_k, the
-// weighted-centred intensities w_k * (r_k - mean), and the weighted variance. Two storages with one
-// interface: RefPatch (local arrays: the CPU) and StridedRefPatch (shared memory, one column per thread, so a
-// warp's accesses hit distinct banks: the CUDA kernels).
+// The reference side of the matching window, computed once per pixel update: bilateral weights w_k,
+// the weighted-centred intensities w_k * (r_k - mean), and the weighted variance. Two storages with
+// one interface: RefPatch (local arrays: the CPU) and StridedRefPatch (shared memory, one column
+// per thread, so a warp's accesses hit distinct banks: the CUDA kernels).
 struct RefPatch {
   float w_[kPatchSamples];
   float wr_[kPatchSamples];
@@ -213,8 +219,8 @@ UMVS_HD void BuildRefPatch(const FrameView& f, int x, int y, Patch& p) {
 }
 
 // 1 - NCC of the reference window at (x, y) against source view `s` under hypothesis `plane`.
-// kMaxCost if the centre projects behind the source camera, outside its image or into its mask, or if either
-// window has (almost) no variance.
+// kMaxCost if the centre projects behind the source camera, outside its image or into its mask, or
+// if either window has (almost) no variance.
 template <class Patch>
 UMVS_HD float MatchingCost(const FrameView& f, const Patch& ref, const SourceView& s, int x, int y,
                            const Plane& plane) {
@@ -251,7 +257,8 @@ UMVS_HD float MatchingCost(const FrameView& f, const Patch& ref, const SourceVie
 #endif
   for (int ky = 0; ky < kPatchSide; ++ky) {
     const float dy = PatchOffset(ky);
-    const float rx = center.x + dy * H.m[1], ry = center.y + dy * H.m[4], rz = center.z + dy * H.m[7];
+    const float rx = center.x + dy * H.m[1], ry = center.y + dy * H.m[4],
+                rz = center.z + dy * H.m[7];
 #if defined(__CUDA_ARCH__)
 #pragma unroll
 #endif
@@ -281,13 +288,14 @@ UMVS_HD float ReprojectionTerm(const FrameView& f, const SourceView& s, int x, i
                                float tau) {
   if (s.depth == nullptr) return tau;
   const float e = hd::ReprojectionError(f.K0, s.K, s.T_src_ref, s.depth, static_cast<float>(x),
-                                    static_cast<float>(y), depth);
+                                        static_cast<float>(y), depth);
   return e < 0.f ? tau : fminf(e, tau);
 }
 
 // L_cons: mean distance (relative to the pixel's depth) of the neighbours' current 3D points to the
-// hypothesis' tangent plane, weighted by intensity similarity exp(-|I(q) - I(p)|) on [0, 1] intensities.
-// The window is 5x5; only neighbours of the other checkerboard colour are read (they are not being written).
+// hypothesis' tangent plane, weighted by intensity similarity exp(-|I(q) - I(p)|) on [0, 1]
+// intensities. The window is 5x5; only neighbours of the other checkerboard colour are read (they
+// are not being written).
 UMVS_HD float ConsistencyTerm(const FrameView& f, int x, int y, const Plane& h) {
   const Vec3f n = NormalOf(h);
   const Vec3f Xp = h.depth * hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y));
@@ -313,8 +321,8 @@ UMVS_HD float ConsistencyTerm(const FrameView& f, int x, int y, const Plane& h) 
 // Scoring of hypotheses
 // ---------------------------------------------------------------------------------------------------
 
-// The per-view photometric costs of one hypothesis. kViews >= f.num_sources is the compile-time bound of
-// the per-view loops (so that per-view arrays stay in registers on the GPU).
+// The per-view photometric costs of one hypothesis. kViews >= f.num_sources is the compile-time
+// bound of the per-view loops (so that per-view arrays stay in registers on the GPU).
 template <int kViews, class Patch>
 UMVS_HD void ViewCosts(const FrameView& f, const Patch& ref, int x, int y, const Plane& h,
                        float* costs) {
@@ -339,16 +347,18 @@ UMVS_HD float Aggregate(const FrameView& f, const float* costs, const float* wei
   return s / sum_w;
 }
 
-// The selection score (lower is better) of a hypothesis whose aggregated photometric cost is `photo`.
-// The base is the photometric cost, plus in geometric passes sum_i w_i lambda_rep L_rep_i / sum w +
-// lambda_cons L_cons. With a prior plane the score is ACMP's -log(exp(-b^2 / 0.18) (0.5 + G)) =
-// b^2 / 0.18 - log(0.5 + G), where G measures the agreement with the prior: for the planar prior (planar
-// passes) G = exp(-dd^2 / 2 sigma_d^2) exp(-da^2 / 2 sigma_a^2) with dd the depth difference and da the
-// normal angle. A seeded pixel (every pass) has G = exp(-dd^2 / 2 (seed_sigma d_seed)^2) and its log term
-// weighted by seed_weight: a seed survives unless photometric evidence clearly beats it.
+// The selection score (lower is better) of a hypothesis whose aggregated photometric cost is
+// `photo`. The base is the photometric cost, plus in geometric passes sum_i w_i lambda_rep L_rep_i
+// / sum w + lambda_cons L_cons. With a prior plane the score is ACMP's -log(exp(-b^2 / 0.18) (0.5 +
+// G)) = b^2 / 0.18 - log(0.5 + G), where G measures the agreement with the prior: for the planar
+// prior (planar passes) G = exp(-dd^2 / 2 sigma_d^2) exp(-da^2 / 2 sigma_a^2) with dd the depth
+// difference and da the normal angle. A seeded pixel (every pass) has G = exp(-dd^2 / 2 (seed_sigma
+// d_seed)^2) and its log term weighted by seed_weight: a seed survives unless photometric evidence
+// clearly beats it.
 template <int kViews>
 UMVS_HD float Score(const FrameView& f, const PassParams& pass, int x, int y, const Plane& h,
-                    float photo, const float* weights, float sum_w, const Plane* prior, bool seeded) {
+                    float photo, const float* weights, float sum_w, const Plane* prior,
+                    bool seeded) {
   float base = photo;
   if (pass.geometric) {
     if (h.depth > 0.f && DepthInRange(f, h.depth)) {
@@ -387,9 +397,10 @@ UMVS_HD float Score(const FrameView& f, const PassParams& pass, int x, int y, co
 // Candidates: adaptive checkerboard sampling (ACMH), 8 regions
 // ---------------------------------------------------------------------------------------------------
 
-// Index of the lowest-cost pixel of each of the 8 regions around (x, y), or -1 where a region is empty:
-// 4 near V-shapes (up, down, left, right: the pixel one step away and the V of 2 x 2 pixels behind it) and
-// 4 far strips of 11 pixels at distances 3, 5, ..., 23. All are of the other checkerboard colour.
+// Index of the lowest-cost pixel of each of the 8 regions around (x, y), or -1 where a region is
+// empty: 4 near V-shapes (up, down, left, right: the pixel one step away and the V of 2 x 2 pixels
+// behind it) and 4 far strips of 11 pixels at distances 3, 5, ..., 23. All are of the other
+// checkerboard colour.
 UMVS_HD void GatherCandidates(const FrameView& f, int x, int y, int* out) {
   const int w = f.K0.width, h = f.K0.height;
   const int dirs[4][2] = {{0, -1}, {0, 1}, {-1, 0}, {1, 0}};
@@ -435,9 +446,9 @@ UMVS_HD Plane PropagatedPlane(const FrameView& f, int q, int x, int y) {
   const Plane pq = f.planes[q];
   const int qx = q % f.K0.width, qy = q / f.K0.width;
   const Vec3f n = NormalOf(pq);
-  const float d = PlaneDepthAt(n, pq.depth,
-                               hd::PixelRay(f.K0, static_cast<float>(qx), static_cast<float>(qy)),
-                               hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y)));
+  const float d =
+      PlaneDepthAt(n, pq.depth, hd::PixelRay(f.K0, static_cast<float>(qx), static_cast<float>(qy)),
+                   hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y)));
   return MakePlane(n, d);
 }
 
@@ -576,9 +587,9 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
     }
   }
 
-  // Refinement: random, perturbed and mixed hypotheses around the best one. With a prior the "random"
-  // hypothesis is drawn around it (depth within 3 sigma, normal within sigma_a), as ACMP does for its planar
-  // prior.
+  // Refinement: random, perturbed and mixed hypotheses around the best one. With a prior the
+  // "random" hypothesis is drawn around it (depth within 3 sigma, normal within sigma_a), as ACMP
+  // does for its planar prior.
   const Vec3f ray = hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y));
   const Vec3f n_now = NormalOf(best);
   const float d_now = best.depth > 0.f ? best.depth : RandomDepth(f, rng);
@@ -593,8 +604,9 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
     d_rand = RandomDepth(f, rng);
     n_rand = RandomNormal(ray, rng);
   }
-  const float d_pert = fminf(f.max_depth, fmaxf(f.min_depth, d_now * (1.f + pass.perturbation *
-                                                                      (2.f * rng.Uniform() - 1.f))));
+  const float d_pert =
+      fminf(f.max_depth,
+            fmaxf(f.min_depth, d_now * (1.f + pass.perturbation * (2.f * rng.Uniform() - 1.f))));
   const Vec3f n_pert = PerturbNormal(n_now, ray, pass.perturbation * hd::kPi, rng);
   const Plane refine[kNumRefinements] = {MakePlane(n_rand, d_rand), MakePlane(n_pert, d_pert),
                                          MakePlane(n_pert, d_now), MakePlane(n_now, d_pert),
@@ -603,7 +615,8 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
     float c[kViews];
     ViewCosts<kViews>(f, ref, x, y, refine[j], c);
     const float photo = Aggregate<kViews>(f, c, weights, sum_w);
-    const float score = Score<kViews>(f, pass, x, y, refine[j], photo, weights, sum_w, prior, seeded);
+    const float score =
+        Score<kViews>(f, pass, x, y, refine[j], photo, weights, sum_w, prior, seeded);
     if (score < best_score) {
       best_score = score;
       best_photo = photo;
@@ -657,19 +670,22 @@ UMVS_HD Plane RandomPlane(const FrameView& f, int x, int y, uint32_t step) {
 }
 
 // A seeded hypothesis with Gaussian noise: depth * (1 + depth_sigma N(0,1)), normal rotated by
-// angle_sigma-scale random angles; an invalid normal (zero or facing away) is replaced by a random one.
+// angle_sigma-scale random angles; an invalid normal (zero or facing away) is replaced by a random
+// one.
 UMVS_HD Plane PerturbedSeed(const FrameView& f, int x, int y, uint32_t step, Vec3f n, float depth,
                             float depth_sigma, float angle_sigma) {
   hd::RandomStream rng(f.key0, f.key1, static_cast<uint32_t>(y * f.K0.width + x), step);
   const Vec3f ray = hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y));
-  const float d = fminf(f.max_depth, fmaxf(f.min_depth, depth * (1.f + depth_sigma * rng.Normal())));
+  const float d =
+      fminf(f.max_depth, fmaxf(f.min_depth, depth * (1.f + depth_sigma * rng.Normal())));
   if (!(hd::Dot(n, n) > 0.5f) || hd::Dot(n, ray) >= 0.f) n = RandomNormal(ray, rng);
   const Vec3f a{angle_sigma * rng.Normal(), angle_sigma * rng.Normal(), angle_sigma * rng.Normal()};
   const Vec3f p = hd::Normalized(n + hd::Cross(a, n));
   return MakePlane(hd::Dot(p, ray) < 0.f ? p : n, d);
 }
 
-// ACMP: a pixel whose hypothesis is still unreliable (cost >= threshold) restarts from its prior plane
+// ACMP: a pixel whose hypothesis is still unreliable (cost >= threshold) restarts from its prior
+// plane
 // (`priors`: the planar priors or the seeds).
 UMVS_HD bool AdoptPrior(const FrameView& f, const Plane* priors, int x, int y, float threshold) {
   const int idx = y * f.K0.width + x;

@@ -25,8 +25,8 @@ struct LidarSeedOptions {
   double min_depth = 0.5;   // metres (z-depth in the camera), points nearer are dropped, >= 0
   double max_depth = 80.0;  // metres, > min_depth (the KITTI cap)
   // Occlusion filter window, pixels, odd, >= 1 (1 = no filter); 0 =
-  // eval::ScaledOcclusionWindow(camera.fx), the ground truth's 7 pixels at KITTI's focal length scaled to
-  // the camera (the same angle at any resolution).
+  // eval::ScaledOcclusionWindow(camera.fx), the ground truth's 7 pixels at KITTI's focal length
+  // scaled to the camera (the same angle at any resolution).
   int occlusion_window = 0;
   // A point is dropped when a point of its window is nearer than occlusion_ratio times its depth,
   // in (0, 1]. Looser than the ground truth's 0.9: the road far ahead changes depth fast from row

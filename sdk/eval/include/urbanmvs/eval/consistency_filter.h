@@ -1,7 +1,7 @@
 // The multi-view consistency check of fusion applied to depth maps: a pixel is kept if, in at least
-// min_views of its source views, the forward-backward reprojection error is below max_reprojection pixels
-// and the depth of the source's point, seen from the reference, differs by less than max_relative_depth.
-// This is BASELINES.md's "mv-filtered" protocol.
+// min_views of its source views, the forward-backward reprojection error is below max_reprojection
+// pixels and the depth of the source's point, seen from the reference, differs by less than
+// max_relative_depth. This is BASELINES.md's "mv-filtered" protocol.
 #pragma once
 
 #include <string>
@@ -28,8 +28,8 @@ struct DepthView {
   Pose T_world_camera = Pose::Identity();
 };
 
-// `ref`'s depth with the inconsistent pixels set to 0; `num_consistent`, if given, counts per pixel the
-// consistent views (0..sources.size()).
+// `ref`'s depth with the inconsistent pixels set to 0; `num_consistent`, if given, counts per pixel
+// the consistent views (0..sources.size()).
 ImageF FilterConsistentDepth(const DepthView& ref, const std::vector<DepthView>& sources,
                              const ConsistencyOptions& options, ImageU8* num_consistent = nullptr);
 

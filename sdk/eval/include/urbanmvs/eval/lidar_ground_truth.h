@@ -56,7 +56,8 @@ ImageF ProjectLidarDepth(const LidarScan& scan, const Pose& T_camera_lidar,
 ImageF OcclusionFilter(const ImageF& depth, int window = 7, double ratio = 0.9,
                        size_t* num_removed = nullptr);
 
-// The protocol's 7-pixel occlusion window (KITTI, fx ~721 px) scaled to a camera of focal length fx: odd,
+// The protocol's 7-pixel occlusion window (KITTI, fx ~721 px) scaled to a camera of focal length
+// fx: odd,
 // >= 3 (3 at half resolution).
 int ScaledOcclusionWindow(double fx);
 

@@ -1,5 +1,5 @@
-// Host-only conversions from the core types (Eigen) to the plain structs of the shared per-pixel code.
-// Never included by .cu files.
+// Host-only conversions from the core types (Eigen) to the plain structs of the shared per-pixel
+// code. Never included by .cu files.
 #pragma once
 
 #include "urbanmvs/core/camera.h"
@@ -9,8 +9,12 @@
 namespace urbanmvs::hd {
 
 inline Intrinsics ToIntrinsics(const PinholeCamera& c) {
-  return {static_cast<float>(c.fx), static_cast<float>(c.fy), static_cast<float>(c.cx),
-          static_cast<float>(c.cy), c.width, c.height};
+  return {static_cast<float>(c.fx),
+          static_cast<float>(c.fy),
+          static_cast<float>(c.cx),
+          static_cast<float>(c.cy),
+          c.width,
+          c.height};
 }
 
 inline PinholeCamera ToCamera(const Intrinsics& k) {

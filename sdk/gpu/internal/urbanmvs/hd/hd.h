@@ -1,5 +1,6 @@
-// Plain-C++ math shared by the CPU backends and the CUDA kernels (compiled by both g++ and nvcc). Everything
-// here is inline, allocation-free and uses only float arithmetic, so that both backends compute the same thing.
+// Plain-C++ math shared by the CPU backends and the CUDA kernels (compiled by both g++ and nvcc).
+// Everything here is inline, allocation-free and uses only float arithmetic, so that both backends
+// compute the same thing.
 #pragma once
 
 #include <cmath>
@@ -48,7 +49,8 @@ UMVS_HD Mat3f operator*(const Mat3f& a, const Mat3f& b) {
   Mat3f c;
   for (int r = 0; r < 3; ++r) {
     for (int k = 0; k < 3; ++k) {
-      c.m[3 * r + k] = a.m[3 * r] * b.m[k] + a.m[3 * r + 1] * b.m[3 + k] + a.m[3 * r + 2] * b.m[6 + k];
+      c.m[3 * r + k] =
+          a.m[3 * r] * b.m[k] + a.m[3 * r + 1] * b.m[3 + k] + a.m[3 * r + 2] * b.m[6 + k];
     }
   }
   return c;

@@ -1,5 +1,6 @@
-// Options of the PatchMatch MVS core. Defaults are the paper's parameters (ALGORITHM.md, "Parameters of the
-// paper"); the YAML section `patch_match:` mirrors this struct key for key (configs/default.yaml).
+// Options of the PatchMatch MVS core. Defaults are the paper's parameters (ALGORITHM.md,
+// "Parameters of the paper"); the YAML section `patch_match:` mirrors this struct key for key
+// (configs/default.yaml).
 #pragma once
 
 #include <cstdint>
@@ -18,73 +19,78 @@ struct PatchMatchOptions {
   Backend backend = Backend::kCpu;
 
   // --- Source views ----------------------------------------------------------------------------
-  int num_sources = 4;             // K: source views per reference frame, 1..8
-  int max_source_offset = 6;       // search sources among frames i-6 .. i+6 (temporal neighbours first)
-  double min_baseline = 0.05;      // metres; closer sources are skipped (a stopped car), >= 0
+  int num_sources = 4;         // K: source views per reference frame, 1..8
+  int max_source_offset = 6;   // search sources among frames i-6 .. i+6 (temporal neighbours first)
+  double min_baseline = 0.05;  // metres; closer sources are skipped (a stopped car), >= 0
 
   // --- Search range ----------------------------------------------------------------------------
-  double min_depth = 0.6;          // metres, > 0 (BASELINES.md: 0.6-96 m, ALGORITHM.md's widened 1-80 m)
-  double max_depth = 96.0;         // metres, > min_depth
+  double min_depth = 0.6;   // metres, > 0 (BASELINES.md: 0.6-96 m, ALGORITHM.md's widened 1-80 m)
+  double max_depth = 96.0;  // metres, > min_depth
 
   // --- Schedule (each stage switchable for the paper's ablation) --------------------------------
-  int num_scales = 3;              // MS: pyramid levels, factor 2 apart; 1 = single scale
-  int num_photo_iterations = 3;    // N_photo per level
-  int num_planar_iterations = 3;   // N_planar per level (ACMP planar priors); 0 disables them
-  int num_geom_iterations = 2;     // N_geom geometric passes per level over the whole sequence; 0 disables
-  int geom_pass_iterations = 1;    // red-black iterations within one geometric pass (ACMM's code runs 3), >= 1
+  int num_scales = 3;             // MS: pyramid levels, factor 2 apart; 1 = single scale
+  int num_photo_iterations = 3;   // N_photo per level
+  int num_planar_iterations = 3;  // N_planar per level (ACMP planar priors); 0 disables them
+  // N_geom geometric passes per level over the whole sequence; 0 disables.
+  int num_geom_iterations = 2;
+  // Red-black iterations within one geometric pass (ACMM's code runs 3), >= 1.
+  int geom_pass_iterations = 1;
   bool depth_normal_consistency = true;  // GC: L_cons in the geometric passes
-  bool refine = true;              // Ref: the global refiner after each level (needs a refiner)
+  bool refine = true;  // Ref: the global refiner after each level (needs a refiner)
 
   // --- Matching cost: bilateral NCC, 11x11 window with stride 2 ---------------------------------
-  float sigma_spatial = 5.f;       // pixels, > 0
-  float sigma_color = 3.f;         // intensity levels (0-255), > 0
+  float sigma_spatial = 5.f;  // pixels, > 0
+  float sigma_color = 3.f;    // intensity levels (0-255), > 0
 
   // --- View selection (ACMH/ACMP) ----------------------------------------------------------------
-  float good_threshold = 0.8f;     // tau(t) = good_threshold * exp(-t^2 / 90), in (0, 2)
-  float bad_threshold = 1.2f;      // in (good_threshold, 2]
-  int num_view_samples = 15;       // Monte-Carlo draws per pixel, >= 1
+  float good_threshold = 0.8f;  // tau(t) = good_threshold * exp(-t^2 / 90), in (0, 2)
+  float bad_threshold = 1.2f;   // in (good_threshold, 2]
+  int num_view_samples = 15;    // Monte-Carlo draws per pixel, >= 1
 
-  // --- Refinement of hypotheses -------------------------------------------------------------------
-  float perturbation = 0.02f;      // relative depth perturbation at t = 0 (halved every iteration); normals
-                                   // by perturbation * pi radians; in (0, 1)
+  // --- Refinement of hypotheses ------------------------------------------------------------------
+  float perturbation = 0.02f;  // relative depth perturbation at t = 0 (halved every iteration);
+                               // normals by perturbation * pi radians; in (0, 1)
 
-  // --- Planar priors (ACMP) -------------------------------------------------------------------------
+  // --- Planar priors (ACMP) ----------------------------------------------------------------------
   float support_cost_threshold = 0.1f;  // a support point needs cost below this, in (0, 2)
   int support_cell_size = 5;            // one support point per cell of this many pixels, >= 1
-  float prior_sigma_angle_deg = 5.f;    // sigma_a, degrees, > 0 (sigma_d = (max_depth - min_depth) / 64)
+  // sigma_a, degrees, > 0 (sigma_d = (max_depth - min_depth) / 64).
+  float prior_sigma_angle_deg = 5.f;
 
-  // --- Geometric consistency (ACMM) and depth-normal consistency (the paper) -----------------------
-  float lambda_rep = 0.1f;         // weight of L_rep, >= 0
-  float tau = 2.f;                 // pixels: the reprojection error is clamped at tau, > 0
-  float lambda_cons = 0.1f;        // weight of L_cons, >= 0
+  // --- Geometric consistency (ACMM) and depth-normal consistency (the paper) ---------------------
+  float lambda_rep = 0.1f;   // weight of L_rep, >= 0
+  float tau = 2.f;           // pixels: the reprojection error is clamped at tau, > 0
+  float lambda_cons = 0.1f;  // weight of L_cons, >= 0
 
-  // --- Multi-scale (ACMM) ----------------------------------------------------------------------------
+  // --- Multi-scale (ACMM) ------------------------------------------------------------------------
   float upsample_sigma_spatial = 0.5f;  // joint bilateral upsampling, coarse pixels, > 0
   float upsample_sigma_range = 25.5f;   // intensity levels (0-255), > 0
   int upsample_radius = 2;              // coarse pixels, >= 1
-  float detail_margin = 0.1f;           // detail restorer: keep a fine hypothesis only if its cost is lower
-                                        // than the upsampled one's by this margin, >= 0
+  float detail_margin = 0.1f;  // detail restorer: keep a fine hypothesis only if its cost is lower
+                               // than the upsampled one's by this margin, >= 0
 
-  // --- Seeds ------------------------------------------------------------------------------------------
-  float seed_depth_noise = 0.02f;       // relative Gaussian perturbation of seeded depths, >= 0
-  float seed_normal_noise_deg = 3.f;    // degrees, Gaussian perturbation of seeded normals, >= 0
-  // The seed prior: seeded pixels keep a soft prior on their seed's depth at every level and in every pass
-  // (ACMP's prior form, width seed_prior_sigma * seed depth); seeds are also re-injected at every level
-  // where the hypothesis is unreliable. 0 = seeds only initialize the coarsest level (the paper). >= 0.
+  // --- Seeds -------------------------------------------------------------------------------------
+  float seed_depth_noise = 0.02f;     // relative Gaussian perturbation of seeded depths, >= 0
+  float seed_normal_noise_deg = 3.f;  // degrees, Gaussian perturbation of seeded normals, >= 0
+  // The seed prior: seeded pixels keep a soft prior on their seed's depth at every level and in
+  // every pass (ACMP's prior form, width seed_prior_sigma * seed depth); seeds are also re-injected
+  // at every level where the hypothesis is unreliable. 0 = seeds only initialize the coarsest level
+  // (the paper). >= 0.
   float seed_prior_sigma = 0.05f;
-  // Weight of the seed prior against the photometric cost (the log term of ACMP's prior form; 1 = the
-  // planar prior's weight). A depth sensor's seed is more trustworthy than a planar prior: on KITTI 04 at
-  // quarter resolution with 5 % LiDAR seeds, weight 1 left seeded pixels at 3x the seeds' own error
-  // (AbsRel 0.076 vs 0.024), weight 4 at the seeds' error (0.025; docs/BENCHMARKS.md). > 0.
+  // Weight of the seed prior against the photometric cost (the log term of ACMP's prior form; 1 =
+  // the planar prior's weight). A depth sensor's seed is more trustworthy than a planar prior: on
+  // KITTI 04 at quarter resolution with 5 % LiDAR seeds, weight 1 left seeded pixels at 3x the
+  // seeds' own error (AbsRel 0.076 vs 0.024), weight 4 at the seeds' error (0.025;
+  // docs/BENCHMARKS.md). > 0.
   float seed_prior_weight = 4.f;
 
-  // --- Execution ----------------------------------------------------------------------------------------
-  uint64_t random_seed = 0;        // key of the counter-based random numbers: same seed, same result
-  int num_threads = 0;             // CPU backend threads; 0 = all cores
-  int gpu_streams = 4;             // CUDA backend: frames processed concurrently, >= 1
+  // --- Execution ---------------------------------------------------------------------------------
+  uint64_t random_seed = 0;  // key of the counter-based random numbers: same seed, same result
+  int num_threads = 0;       // CPU backend threads; 0 = all cores
+  int gpu_streams = 4;       // CUDA backend: frames processed concurrently, >= 1
   // CUDA backend: compute bit-identically to the CPU reference (software interpolation, no fused
-  // multiply-add; about 3x slower). For tests and debugging; results of the default kernels differ from the
-  // CPU's only by the chaotic spread of last-bit differences, not in their statistics.
+  // multiply-add; about 3x slower). For tests and debugging; results of the default kernels differ
+  // from the CPU's only by the chaotic spread of last-bit differences, not in their statistics.
   bool cuda_exact_arithmetic = false;
 
   bool Check(std::string* error) const;
