@@ -14,7 +14,7 @@ if(TARGET urbanmvs_export)
     DEPS urbanmvs::fusion urbanmvs::map urbanmvs::export urbanmvs::sim urbanmvs_cli_args)
 endif()
 urbanmvs_add_benchmark(refine_benchmark SOURCES refine_benchmark.cc
-  DEPS urbanmvs::refine urbanmvs::sim urbanmvs::gpu urbanmvs_cli_args)
+  DEPS urbanmvs::refine urbanmvs::sim urbanmvs::gpu urbanmvs::io urbanmvs_cli_args)
 if(TARGET urbanmvs-mpi)
   urbanmvs_add_benchmark(scaling_benchmark SOURCES scaling_benchmark.cc DEPS urbanmvs::core urbanmvs_cli_args)
   target_compile_definitions(scaling_benchmark PRIVATE URBANMVS_MPIEXEC="${MPIEXEC_EXECUTABLE}"

@@ -14,11 +14,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +25,7 @@
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/gpu/device.h"
+#include "urbanmvs/io/file_io.h"
 #include "urbanmvs/refine/graph_refiner.h"
 #include "urbanmvs/sim/synthetic_street.h"
 
@@ -390,14 +390,7 @@ int Run(int argc, char** argv) {
       out << "]}";
     }
     out << "\n  ]\n}\n";
-    // Written next to the target and renamed: never a half-written file.
-    const std::string path = args.Get("json"), tmp = path + ".tmp";
-    {
-      std::ofstream file(tmp);
-      file << out.str();
-      if (!file) throw std::runtime_error("cannot write " + tmp);
-    }
-    std::filesystem::rename(tmp, path);
+    io::WriteFileAtomically(args.Get("json"), out.str());
   }
   return 0;
 }

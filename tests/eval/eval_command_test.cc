@@ -6,11 +6,13 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "args.h"
+#include "run_command.h"
 #include "test_data.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/io/depth_io.h"
@@ -25,21 +27,7 @@ namespace {
 
 // Runs `urbanmvs eval ARGS...` in-process; returns the exit code and what it printed.
 int Eval(std::vector<std::string> args, std::string* out = nullptr) {
-  args.insert(args.begin(), "eval");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStdout();
-  int rc = -1;
-  try {
-    rc = cli::RunEval(static_cast<int>(argv.size()), argv.data());
-  } catch (...) {
-    const std::string printed = ::testing::internal::GetCapturedStdout();
-    if (out != nullptr) *out = printed;
-    throw;
-  }
-  const std::string printed = ::testing::internal::GetCapturedStdout();
-  if (out != nullptr) *out = printed;
-  return rc;
+  return ::urbanmvs::testing::RunCommand(cli::RunEval, "eval", std::move(args), out);
 }
 
 // The InputError message of a failing run ("" if it did not fail that way).

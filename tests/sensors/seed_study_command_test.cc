@@ -3,11 +3,13 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "args.h"
+#include "run_command.h"
 #include "sensor_street.h"
 #include "test_data.h"
 #include "urbanmvs/core/error.h"
@@ -24,20 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 int SeedStudy(std::vector<std::string> args, std::string* out = nullptr) {
-  args.insert(args.begin(), "seed-study");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStdout();
-  int rc = -1;
-  try {
-    rc = cli::RunSeedStudy(static_cast<int>(argv.size()), argv.data());
-  } catch (...) {
-    ::testing::internal::GetCapturedStdout();
-    throw;
-  }
-  const std::string printed = ::testing::internal::GetCapturedStdout();
-  if (out != nullptr) *out = printed;
-  return rc;
+  return ::urbanmvs::testing::RunCommand(cli::RunSeedStudy, "seed-study", std::move(args), out);
 }
 
 // The shared street written once (KITTI layout with velodyne/ and colmap_sparse/), and a reduced

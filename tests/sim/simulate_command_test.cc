@@ -4,9 +4,11 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "args.h"
+#include "run_command.h"
 #include "test_data.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/io/depth_io.h"
@@ -22,20 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 int Simulate(std::vector<std::string> args, std::string* out = nullptr) {
-  args.insert(args.begin(), "simulate");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStdout();
-  int rc = -1;
-  try {
-    rc = cli::RunSimulate(static_cast<int>(argv.size()), argv.data());
-  } catch (...) {
-    ::testing::internal::GetCapturedStdout();
-    throw;
-  }
-  const std::string printed = ::testing::internal::GetCapturedStdout();
-  if (out != nullptr) *out = printed;
-  return rc;
+  return ::urbanmvs::testing::RunCommand(cli::RunSimulate, "simulate", std::move(args), out);
 }
 
 TEST(SimulateCommand, WritesAKittiFolderWithGroundTruth) {
