@@ -1,8 +1,10 @@
-// urbanmvs depth DATASET --out DIR [--config FILE] [--frames A:B] [--backend cpu|cuda]: PatchMatch depth and
-// normal maps of every frame, written as COLMAP .bin arrays, 16-bit depth PNG and a colour preview.
+// urbanmvs depth DATASET --out DIR [--config FILE] [--frames A:B] [--backend cpu|cuda]: PatchMatch
+// depth and normal maps of every frame, written as COLMAP .bin arrays, 16-bit depth PNG and a
+// colour preview.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "args.h"
 #include "urbanmvs/core/error.h"
@@ -13,6 +15,7 @@
 #include "urbanmvs/io/dataset.h"
 #include "urbanmvs/io/depth_io.h"
 #include "urbanmvs/mvs/patch_match.h"
+#include "urbanmvs/refine/graph_refiner.h"
 
 namespace fs = std::filesystem;
 
@@ -22,14 +25,18 @@ namespace {
 const char kUsage[] =
     "usage: urbanmvs depth DATASET --out DIR [--config FILE] [--frames A:B] [--backend cpu|cuda]\n"
     "\n"
-    "Runs PatchMatch MVS (the schedule of the config's patch_match: section) over the frames of a\n"
-    "KITTI odometry or raw dataset and writes per frame, named after the image:\n"
+    "Runs PatchMatch MVS (the schedule of the config's patch_match: section, with the refiner of "
+    "its\n"
+    "refine: section after every level when patch_match.refine is on) over the frames of a KITTI\n"
+    "odometry or raw dataset and writes per frame, named after the image:\n"
     "  DIR/depth/NAME.depth.bin, DIR/normal/NAME.normal.bin  COLMAP dense arrays (float32)\n"
     "  DIR/depth/NAME.png                                  16-bit PNG, depth * 256 (KITTI)\n"
-    "  DIR/cost/NAME.cost.bin                              matching cost, 1 - NCC\n"
+    "  DIR/cost/NAME.cost.bin                              matching cost, 1 - NCC (+ geometric "
+    "terms)\n"
     "  DIR/preview/NAME.png                                colourized depth (1-80 m)\n"
     "\n"
-    "  --config FILE     YAML with dataset: and patch_match: sections (configs/default.yaml)\n"
+    "  --config FILE     YAML with dataset:, patch_match: and refine: sections "
+    "(configs/default.yaml)\n"
     "  --frames A:B      frame numbers A to B inclusive (A: = to the end)\n"
     "  --backend B       cpu or cuda (overrides the config)\n"
     "  --quiet           warnings and errors only\n";
@@ -48,10 +55,12 @@ int RunDepth(int argc, char** argv) {
 
   io::DatasetOptions dataset;
   mvs::PatchMatchOptions options;
+  refine::RefinerOptions refiner_options;
   if (args.Has("config")) {
     const io::Config config = io::Config::Load(args.Get("config"));
     config.Read("dataset", &dataset);
     config.Read("patch_match", &options);
+    config.Read("refine", &refiner_options);
     config.CheckNoUnusedKeys();
   }
   const auto range = args.GetRange("frames", {dataset.first_frame, dataset.last_frame});
@@ -62,6 +71,8 @@ int RunDepth(int argc, char** argv) {
   }
   std::string error;
   if (!options.Check(&error)) throw UsageError("patch_match." + error);
+  refiner_options.backend = options.backend;
+  if (!refiner_options.Check(&error)) throw UsageError("refine." + error);
 
   const std::string path = args.Positional()[0];
   const Sequence sequence = io::ReadDataset(path, dataset);
@@ -73,6 +84,11 @@ int RunDepth(int argc, char** argv) {
                  sequence.frames[0].camera.height, " from ", path, ", backend ",
                  mvs::ToString(options.backend)));
   mvs::PatchMatch patch_match(options);
+  std::unique_ptr<refine::GraphRefiner> refiner;
+  if (options.refine) {  // the Ref stage after every level
+    refiner = std::make_unique<refine::GraphRefiner>(refiner_options);
+    patch_match.SetRefiner(refiner.get());
+  }
   Progress progress("depth", sequence.size());
   SequenceFrameSource source(sequence);
   patch_match.Run(source, [&](int frame, DepthNormalMaps&& maps) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "args.h"
@@ -14,6 +15,7 @@
 #include "urbanmvs/io/config.h"
 #include "urbanmvs/io/dataset.h"
 #include "urbanmvs/mvs/patch_match.h"
+#include "urbanmvs/refine/graph_refiner.h"
 #include "urbanmvs/sensors/keypoint_provider.h"
 #include "urbanmvs/sensors/seed_study.h"
 
@@ -156,6 +158,8 @@ int RunSeedStudy(int argc, char** argv) {
   config.Read("dataset", &dataset);
   config.Read("patch_match", &study.patch_match);
   config.Read("seed_study", &study);
+  refine::RefinerOptions refiner_options;
+  config.Read("refine", &refiner_options);
 
   const auto range = args.GetRange("frames", {dataset.first_frame, dataset.last_frame});
   dataset.first_frame = range.first;
@@ -179,6 +183,14 @@ int RunSeedStudy(int argc, char** argv) {
     study.seed = static_cast<uint64_t>(seed);
   }
   if (std::string error; !study.Check(&error)) throw UsageError(error);
+  // Every run goes through the whole schedule, Ref included when patch_match.refine is on.
+  refiner_options.backend = study.patch_match.backend;
+  if (std::string error; !refiner_options.Check(&error)) throw UsageError("refine." + error);
+  std::unique_ptr<refine::GraphRefiner> refiner;
+  if (study.patch_match.refine) {
+    refiner = std::make_unique<refine::GraphRefiner>(refiner_options);
+    study.refiner = refiner.get();
+  }
 
   // Providers, with their options from the config's seeds.<name> sections.
   const std::vector<std::string> names =

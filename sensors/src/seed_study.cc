@@ -138,6 +138,7 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
       seq.size());
   eval::MetricsAccumulator metrics;
   mvs::PatchMatch pm(options.patch_match);
+  if (options.refiner != nullptr) pm.SetRefiner(options.refiner);
   SequenceFrameSource source(seq);
   pm.Run(
       source,

@@ -4,7 +4,7 @@
 // edges, median and minimum time, throughput, input/refined abs rel and energy) and writes JSON.
 //
 //   refine_benchmark [--backend cpu|cuda] [--width 1226] [--height 370] [--levels 3] [--reps 20]
-//                    [--iterations N] [--threads N] [--convergence] [--json OUT]
+//                    [--iterations N] [--threads N] [--convergence] [--config FILE] [--json OUT]
 //
 // CUDA timing: the maps stay on the device (the PatchMatch hook's path, RefineOnDevice) and each
 // repetition refines a fresh device copy of the input; the time of all levels back to back is
@@ -25,6 +25,7 @@
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/gpu/device.h"
+#include "urbanmvs/io/config.h"
 #include "urbanmvs/io/file_io.h"
 #include "urbanmvs/refine/graph_refiner.h"
 #include "urbanmvs/sim/synthetic_street.h"
@@ -252,16 +253,20 @@ void TimeCuda(std::vector<Level>& levels, const refine::RefinerOptions& options,
 #endif
 
 int Run(int argc, char** argv) {
-  cli::Args args(argc, argv,
-                 {"backend", "width", "height", "levels", "reps", "iterations", "threads", "json"},
-                 {"convergence"});
+  cli::Args args(
+      argc, argv,
+      {"backend", "width", "height", "levels", "reps", "iterations", "threads", "json", "config"},
+      {"convergence"});
   if (args.Help()) {
     std::cout << "usage: refine_benchmark [--backend cpu|cuda] [--width 1226] [--height 370] "
                  "[--levels 3]\n"
-                 "  [--reps 20] [--iterations N] [--threads N] [--convergence] [--json OUT]\n";
+                 "  [--reps 20] [--iterations N] [--threads N] [--convergence] [--config FILE]\n"
+                 "  [--json OUT]\n"
+                 "--config reads the file's refine: section (other sections are ignored).\n";
     return 0;
   }
   refine::RefinerOptions options;
+  if (args.Has("config")) io::Config::Load(args.Get("config")).Read("refine", &options);
   if (!mvs::FromString(args.Get("backend", "cpu"), &options.backend)) {
     throw cli::UsageError("--backend must be cpu or cuda");
   }

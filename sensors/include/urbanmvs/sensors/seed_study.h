@@ -20,6 +20,7 @@
 #include "urbanmvs/core/sequence.h"
 #include "urbanmvs/eval/depth_metrics.h"
 #include "urbanmvs/eval/lidar_ground_truth.h"
+#include "urbanmvs/mvs/level_refiner.h"
 #include "urbanmvs/mvs/patch_match_options.h"
 #include "urbanmvs/sensors/seed_provider.h"
 
@@ -27,6 +28,8 @@ namespace urbanmvs::sensors {
 
 struct SeedStudyOptions {
   mvs::PatchMatchOptions patch_match;
+  // The Ref stage of every run when patch_match.refine is on (not owned; null = no refinement).
+  mvs::LevelRefiner* refiner = nullptr;
   // Seed counts per frame; -1 = all the provider has. 0 is the unseeded baseline, run once for all
   // providers.
   std::vector<int> counts = {0, 100, 300, 1000, 3000, 10000, -1};
