@@ -9,11 +9,11 @@ patch_match:
   min_depth: 0.6     # BASELINES.md protocol
   max_depth: 96.0
   min_baseline: 0.05 # KITTI stops at traffic lights: frames closer than 5 cm are not used as sources
-  # A stronger geometric term than the paper's (tau 2, lambda_rep 0.1). Chosen on odometry 04, the only
-  # sequence with ground truth here (docs/BENCHMARKS.md, 2026-12-13: tau 5 -> 8 took the dense AbsRel with
-  # the refiner from 0.132 to 0.130).
+  # A stronger geometric term than the paper's (tau 2, lambda_rep 0.1, N_geom 2). Chosen on odometry 04, the
+  # only sequence with ground truth here: treat as tuned, not validated (docs/BENCHMARKS.md, 2026-12-13).
   tau: 8.0
   lambda_rep: 0.2
+  num_geom_iterations: 3
   # KITTI's LiDAR seeds are accurate (AbsRel 0.02): a seed gives way only to clearly better photometric
   # evidence (5 % of the scan as seeds, 51 frames on the GPU: the seeded AbsRel was 56 % of the unseeded
   # run's with the default weight 4, 47 % with 8; docs/BENCHMARKS.md).

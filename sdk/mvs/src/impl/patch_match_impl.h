@@ -347,38 +347,36 @@ UMVS_HD float Aggregate(const FrameView& f, const float* costs, const float* wei
   return s / sum_w;
 }
 
-// The cost of a hypothesis whose aggregated photometric cost is `photo`: in geometric passes
-// photo + sum_i w_i lambda_rep L_rep_i / sum w + lambda_cons L_cons, else photo. This (clamped to
-// kMaxCost) is also what a pixel keeps as its cost, as ACMM does: a hypothesis that no source's
-// depth map confirms keeps a high cost and so a low confidence for the refiner (e.g. the near road
-// of a sequence's first frame, which leaves every forward source, where a far depth matches best).
+// The selection score (lower is better) of a hypothesis whose aggregated photometric cost is
+// `photo`. The base is the photometric cost, plus in geometric passes sum_i w_i lambda_rep L_rep_i
+// / sum w + lambda_cons L_cons. With a prior plane the score is ACMP's -log(exp(-b^2 / 0.18) (0.5 +
+// G)) = b^2 / 0.18 - log(0.5 + G), where G measures the agreement with the prior: for the planar
+// prior (planar passes) G = exp(-dd^2 / 2 sigma_d^2) exp(-da^2 / 2 sigma_a^2) with dd the depth
+// difference and da the normal angle. A seeded pixel (every pass) has G = exp(-dd^2 / 2 (seed_sigma
+// d_seed)^2) and its log term weighted by seed_weight: a seed survives unless photometric evidence
+// clearly beats it.
 template <int kViews>
-UMVS_HD float GeometricCost(const FrameView& f, const PassParams& pass, int x, int y,
-                            const Plane& h, float photo, const float* weights, float sum_w) {
-  if (!pass.geometric) return photo;
-  if (!(h.depth > 0.f && DepthInRange(f, h.depth))) return photo + pass.lambda_rep * pass.tau;
-  float rep = 0.f;
+UMVS_HD float Score(const FrameView& f, const PassParams& pass, int x, int y, const Plane& h,
+                    float photo, const float* weights, float sum_w, const Plane* prior,
+                    bool seeded) {
+  float base = photo;
+  if (pass.geometric) {
+    if (h.depth > 0.f && DepthInRange(f, h.depth)) {
+      float rep = 0.f;
 #if defined(__CUDA_ARCH__)
 #pragma unroll
 #endif
-  for (int i = 0; i < kViews; ++i) {
-    if (i < f.num_sources && weights[i] > 0.f) {
-      rep += weights[i] * ReprojectionTerm(f, f.src[i], x, y, h.depth, pass.tau);
+      for (int i = 0; i < kViews; ++i) {
+        if (i < f.num_sources && weights[i] > 0.f) {
+          rep += weights[i] * ReprojectionTerm(f, f.src[i], x, y, h.depth, pass.tau);
+        }
+      }
+      base += pass.lambda_rep * rep / sum_w;
+      if (pass.consistency) base += pass.lambda_cons * ConsistencyTerm(f, x, y, h);
+    } else {
+      base += pass.lambda_rep * pass.tau;
     }
   }
-  float c = photo + pass.lambda_rep * rep / sum_w;
-  if (pass.consistency) c += pass.lambda_cons * ConsistencyTerm(f, x, y, h);
-  return c;
-}
-
-// The selection score (lower is better) of a hypothesis of cost `base` (GeometricCost). With a
-// prior plane the score is ACMP's -log(exp(-b^2 / 0.18) (0.5 + G)) = b^2 / 0.18 - log(0.5 + G),
-// where G measures the agreement with the prior: for the planar prior (planar passes) G =
-// exp(-dd^2 / 2 sigma_d^2) exp(-da^2 / 2 sigma_a^2) with dd the depth difference and da the normal
-// angle. A seeded pixel (every pass) has G = exp(-dd^2 / 2 (seed_sigma d_seed)^2) and its log term
-// weighted by seed_weight: a seed survives unless photometric evidence clearly beats it.
-UMVS_HD float Score(const PassParams& pass, const Plane& h, float base, const Plane* prior,
-                    bool seeded) {
   if (prior == nullptr) return base;
   const float dd = h.depth - prior->depth;
   float g;
@@ -575,19 +573,16 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
   Plane best = f.planes[idx];
   float best_costs[kViews];
   ViewCosts<kViews>(f, ref, x, y, best, best_costs);
-  float best_cost = GeometricCost<kViews>(f, pass, x, y, best,
-                                          Aggregate<kViews>(f, best_costs, weights, sum_w),
-                                          weights, sum_w);
-  float best_score = Score(pass, best, best_cost, prior, seeded);
+  float best_photo = Aggregate<kViews>(f, best_costs, weights, sum_w);
+  float best_score = Score<kViews>(f, pass, x, y, best, best_photo, weights, sum_w, prior, seeded);
 
   for (int j = 0; j < kNumCandidates; ++j) {
     if (cand[j] < 0) continue;
-    const float cost = GeometricCost<kViews>(
-        f, pass, x, y, hyp[j], Aggregate<kViews>(f, costs[j], weights, sum_w), weights, sum_w);
-    const float score = Score(pass, hyp[j], cost, prior, seeded);
+    const float photo = Aggregate<kViews>(f, costs[j], weights, sum_w);
+    const float score = Score<kViews>(f, pass, x, y, hyp[j], photo, weights, sum_w, prior, seeded);
     if (score < best_score) {
       best_score = score;
-      best_cost = cost;
+      best_photo = photo;
       best = hyp[j];
     }
   }
@@ -619,17 +614,17 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
   for (int j = 0; j < kNumRefinements; ++j) {
     float c[kViews];
     ViewCosts<kViews>(f, ref, x, y, refine[j], c);
-    const float cost = GeometricCost<kViews>(
-        f, pass, x, y, refine[j], Aggregate<kViews>(f, c, weights, sum_w), weights, sum_w);
-    const float score = Score(pass, refine[j], cost, prior, seeded);
+    const float photo = Aggregate<kViews>(f, c, weights, sum_w);
+    const float score =
+        Score<kViews>(f, pass, x, y, refine[j], photo, weights, sum_w, prior, seeded);
     if (score < best_score) {
       best_score = score;
-      best_cost = cost;
+      best_photo = photo;
       best = refine[j];
     }
   }
   f.planes[idx] = best;
-  f.costs[idx] = fminf(kMaxCost, best_cost);
+  f.costs[idx] = best_photo;
   f.views[idx] = mask;
 }
 

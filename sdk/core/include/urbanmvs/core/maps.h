@@ -11,9 +11,7 @@ namespace urbanmvs {
 struct DepthNormalMaps {
   ImageF depth;             // z-depth in metres; 0 = no estimate
   ImageF normal;            // 3 channels, unit normal in the camera frame, facing the camera (n.ray < 0)
-  // Aggregated matching cost 1 - NCC, after geometric passes plus their reprojection and depth-normal
-  // consistency terms (as ACMM keeps it), clamped to [0, 2].
-  ImageF cost;
+  ImageF cost;              // aggregated matching cost, 1 - NCC, in [0, 2]
   ImageF confidence;        // in [0, 1]; refiner input (clip(1 - cost, 0, 1))
   ImageU32 selected_views;  // bitmask of the source views used by the last evaluation (bit i = source i)
 
