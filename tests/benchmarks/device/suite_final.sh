@@ -11,6 +11,8 @@ run pm_kitti_ref 120 $P --config configs/kitti.yaml --refine --json "$OUT/json/p
 run pm_kitti 120 $P --config configs/kitti.yaml --json "$OUT/json/pm_kitti.json"
 sed -e 's/max_neighbors: 8$/max_neighbors: 20/' -e 's/num_iterations: 40$/num_iterations: 60/' configs/kitti.yaml >"$OUT/ref_default.yaml"
 run pm_kitti_ref_default 120 $P --config "$OUT/ref_default.yaml" --refine --json "$OUT/json/pm_kitti_ref_default.json"
+run pm_kitti_ref_geom2 120 $P --config configs/kitti.yaml --refine --set num_geom_iterations=2 --json "$OUT/json/pm_kitti_ref_geom2.json"
+run pm_kitti_ref_geom2_lrep0.3 120 $P --config configs/kitti.yaml --refine --set num_geom_iterations=2,lambda_rep=0.3 --json "$OUT/json/pm_kitti_ref_geom2_lrep03.json"
 run pm_paper 120 $P --json "$OUT/json/pm_paper.json"
 run pm_paper_ref 120 $P --refine --json "$OUT/json/pm_paper_ref.json"
 D=.devdata/kitti_odometry_04
