@@ -6,7 +6,7 @@ urbanmvs_set_warnings(urbanmvs_refine_test_scene)
 
 urbanmvs_add_test(refine_test
   SOURCES graph_test.cc half_test.cc options_test.cc refine_street_test.cc refine_synthetic_test.cc
-  DEPS urbanmvs::refine urbanmvs_refine_test_scene urbanmvs::sim urbanmvs::gpu
+  DEPS urbanmvs::refine urbanmvs_refine_test_scene urbanmvs::sim urbanmvs::gpu urbanmvs::io
   TIMEOUT 900)
 target_include_directories(refine_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/refine/src)
 

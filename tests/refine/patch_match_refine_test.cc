@@ -69,7 +69,7 @@ TEST(PatchMatchRefine, RefinerRunsAtEveryLevel) {
       EXPECT_GT(pm.stats().refine, 0.0);  // the hook ran
     }
   }
-  // Measured: abs rel 0.115 -> 0.075, rmse 7.1 -> 4.7 m, > 10 % 0.24 -> 0.18.
+  // Measured: abs rel 0.115 -> 0.082, rmse 7.06 -> 4.62 m, > 10 % 0.242 -> 0.186 (2026-12-13).
   EXPECT_LT(score[1].abs_rel, 0.85 * score[0].abs_rel);
   EXPECT_LT(score[1].rmse, 0.85 * score[0].rmse);
   EXPECT_LT(score[1].outliers, score[0].outliers);

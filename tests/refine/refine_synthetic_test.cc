@@ -12,7 +12,9 @@
 #include <Eigen/Dense>
 
 #include "synthetic_scene.h"
+#include "test_data.h"
 #include "urbanmvs/core/error.h"
+#include "urbanmvs/io/config.h"
 #include "urbanmvs/refine/graph_refiner.h"
 
 namespace urbanmvs::refine {
@@ -72,23 +74,37 @@ TEST(RefineSynthetic, MoreAccurateThanInputAndMedian) {
   EXPECT_GT(report.edges, 15 * 160 * 120);
 }
 
-TEST(RefineSynthetic, EnergyWithinOnePercentOfALongSolve) {
-  const RefinerOptions o = Defaults();
+// The final energy of `o` against a 20x longer solve, over two scenes: at most `ratio` times it.
+void ExpectCloseToALongSolve(const RefinerOptions& o, double ratio) {
   RefinerOptions long_solve = o;
   long_solve.num_iterations = 20 * o.num_iterations;
-  std::vector<double> energy;
   for (uint32_t seed : {1u, 2u}) {
     SceneOptions so;
     so.seed = seed;
     Scene a = MakeScene(so), b = MakeScene(so);
     const RefineReport fast = RefineScene(a, o);
     const RefineReport slow = RefineScene(b, long_solve);
-    std::printf("seed %u: E(input) %.6f, E(%d) %.6f, E(%d) %.6f, ratio %.4f\n", seed,
-                fast.initial_energy, fast.iterations, fast.final_energy, slow.iterations,
-                slow.final_energy, fast.final_energy / slow.final_energy);
-    EXPECT_LT(fast.final_energy, 1.01 * slow.final_energy);
+    std::printf("%d neighbours, seed %u: E(input) %.6f, E(%d) %.6f, E(%d) %.6f, ratio %.4f\n",
+                o.max_neighbors, seed, fast.initial_energy, fast.iterations, fast.final_energy,
+                slow.iterations, slow.final_energy, fast.final_energy / slow.final_energy);
+    EXPECT_LT(fast.final_energy, ratio * slow.final_energy);
     EXPECT_LE(slow.final_energy, fast.final_energy * 1.0001);
   }
+}
+
+// Measured: ratio 1.0069 on both scenes.
+TEST(RefineSynthetic, EnergyWithinOnePercentOfALongSolve) {
+  ExpectCloseToALongSolve(Defaults(), 1.01);
+}
+
+// The sparser graph and shorter schedule of configs/kitti.yaml (8 neighbours, 40 iterations: the
+// one within the GPU time budget) stops further from its optimum: measured 1.0229 and 1.0215 (50
+// iterations: 1.016; other step schedules were worse).
+TEST(RefineSynthetic, KittiConfigurationWithinThreePercentOfALongSolve) {
+  RefinerOptions o = Defaults();
+  io::Config::Load(urbanmvs::testing::SourceDir() + "/configs/kitti.yaml").Read("refine", &o);
+  ASSERT_LT(o.max_neighbors, RefinerOptions().max_neighbors);
+  ExpectCloseToALongSolve(o, 1.03);
 }
 
 // The box outline is both a depth step (6 m in front of 13-17 m) and an intensity edge, so the
