@@ -125,10 +125,11 @@ export:
 # and `urbanmvs calib check`, the photometric LiDAR-camera extrinsic.
 calib:
   scan_step: 1               # every scan_step-th scan, >= 1
-  max_scans: 12              # at most this many scans, spread over the sequence
-  neighbor_frames: 2         # frames before and after a scan's frame compared with it
+  max_scans: 16              # at most this many scans, spread over the sequence
+  neighbor_frames: 2         # frames before and after a scan's frame compared with it (0: stereo only)
+  stereo: true               # also compare with the scan's own frame's stereo partner, if loaded
   points_per_scan: 1500
-  grid_cell: 8               # pixels (full resolution): at most one point per cell
+  grid_cell: 4               # pixels (full resolution): at most one point per cell
   min_depth: 3.0             # metres
   max_depth: 35.0            # metres; far points have too little parallax
   min_gradient: 6.0          # grey levels per pixel: least texture at a point
@@ -145,4 +146,5 @@ calib:
   patch_spacing: 1.5         # pixels: grid step of the 3 x 3 patch
   loss_scale: 30.0           # grey levels: Huber scale of a patch residual
   max_iterations: 50         # Levenberg-Marquardt iterations per scale
+  final_passes: 4            # solves of the finest scale, points re-picked at each, [1, 10]
   num_threads: 0             # <= 0: all cores

@@ -9,6 +9,16 @@
 
 namespace urbanmvs::calib::internal {
 
+int NumViews(const Sequence& seq) { return seq.size() * (seq.HasRight() ? 2 : 1); }
+
+const Frame& View(const Sequence& seq, int v) {
+  return v < seq.size() ? seq.frames[v] : seq.right_frames[v - seq.size()];
+}
+
+Pose RelativePose(const Sequence& seq, int j, int s) {
+  return View(seq, j).T_world_camera.inverse() * View(seq, s).T_world_camera;
+}
+
 ImageF GaussianBlur(const ImageF& image, double sigma) {
   if (sigma <= 0) return image;
   const int radius = std::max(1, static_cast<int>(std::ceil(3 * sigma)));
@@ -81,25 +91,27 @@ void AttachInterpolator(ImageLevel* level) {
 
 std::vector<FrameImages> BuildFrameImages(const Sequence& seq, const std::vector<bool>& needed,
                                           const LidarCameraOptions& options) {
-  std::vector<FrameImages> frames(seq.frames.size());
-  for (size_t i = 0; i < seq.frames.size(); ++i) {
+  const int n = NumViews(seq);
+  std::vector<FrameImages> frames(n);
+  for (int i = 0; i < n; ++i) {
     if (!needed[i]) continue;
-    const Frame& f = seq.frames[i];
+    const Frame& f = View(seq, i);
+    const char* which = i < seq.size() ? "frame " : "right frame ";
     if (f.image.empty()) {
-      throw InputError(seq.source, StrCat("frame ", f.index, " (", f.name,
+      throw InputError(seq.source, StrCat(which, f.index, " (", f.name,
                                           ") has no image: the LiDAR calibration compares images"));
     }
     if (!f.image.SameShape(f.camera.width, f.camera.height)) {
-      throw InputError(seq.source, StrCat("frame ", f.index, ": image is ", f.image.width(), "x",
-                                          f.image.height(), " but its camera is ", f.camera.width,
-                                          "x", f.camera.height));
+      throw InputError(seq.source,
+                       StrCat(which, f.index, ": image is ", f.image.width(), "x", f.image.height(),
+                              " but its camera is ", f.camera.width, "x", f.camera.height));
     }
   }
   ParallelFor(
-      0, static_cast<int>(seq.frames.size()),
+      0, n,
       [&](int i) {
         if (!needed[i]) return;
-        const Frame& f = seq.frames[i];
+        const Frame& f = View(seq, i);
         FrameImages& out = frames[i];
         ImageF sharp = ToFloat(ToGrey(f.image));
         PinholeCamera camera = f.camera;

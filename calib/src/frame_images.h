@@ -39,14 +39,21 @@ struct FrameImages {
   bool empty() const { return levels.empty(); }
 };
 
+// The images a scan's points are compared in are "views": view v < seq.size() is frame v
+// (Sequence::frames), view seq.size() + i the stereo partner of frame i (Sequence::right_frames).
+int NumViews(const Sequence& seq);
+const Frame& View(const Sequence& seq, int v);
+// T_view_j_view_s: camera coordinates of view s into those of view j.
+Pose RelativePose(const Sequence& seq, int j, int s);
+
 // Gaussian blur with `sigma` pixels (separable, the border replicated); sigma 0 copies.
 ImageF GaussianBlur(const ImageF& image, double sigma);
 
 // The camera of Downsample2x's image: exactly half the scale (the odd last row or column dropped).
 PinholeCamera HalfCamera(const PinholeCamera& camera);
 
-// Scale spaces of the frames with needed[i] (the others stay empty). Throws InputError(seq.source,
-// ...) for a needed frame without an image.
+// Scale spaces of the views with needed[v] (NumViews(seq) flags; the others stay empty). Throws
+// InputError(seq.source, ...) for a needed view without an image.
 std::vector<FrameImages> BuildFrameImages(const Sequence& seq, const std::vector<bool>& needed,
                                           const LidarCameraOptions& options);
 

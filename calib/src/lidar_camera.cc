@@ -29,6 +29,20 @@ using internal::PointTrack;
 constexpr int kMinPoints = 30;
 // The coarsest level must keep this many pixels along each side.
 constexpr int kMinLevelSize = 16;
+constexpr double kDegree = 3.14159265358979323846 / 180;
+// A pass of the finest scale that moves the extrinsic less than this (radians, metres) ends them:
+// a twentieth of the accuracy the synthetic test asks for (0.1 degree, 1 cm).
+constexpr double kConvergedRotation = 0.005 * kDegree;
+constexpr double kConvergedTranslation = 0.0005;
+// Fraction of the way to its own solution that a pass of the finest scale goes when it follows
+// another one. A pass's solution depends on the reference pixels it was set up with (the points'
+// projections at its start), and along the weakly constrained direction (yaw traded against a
+// sideways translation, on facades parallel to the drive) that dependence is as strong as the
+// dependence on the extrinsic itself, with the opposite sign: full steps then jump between two
+// estimates for ever (measured on the synthetic street: 0.03 degree of yaw, 0.3 cm along x and
+// 0.6 cm along z back and forth at every pass). Half steps land on the estimate that reproduces
+// its own reference pixels and converge geometrically.
+constexpr double kPassRelaxation = 0.5;
 
 using PoseManifold = ceres::ProductManifold<ceres::QuaternionManifold, ceres::EuclideanManifold<3>>;
 
@@ -42,6 +56,15 @@ void ToParameters(const Pose& pose, double* x) {
   for (int i = 0; i < 3; ++i) x[4 + i] = pose.translation()(i);
 }
 
+// The pose a fraction `f` of the way from `a` to `b` (rotation about the axis of R_b R_a^T).
+Pose Interpolate(const Pose& a, const Pose& b, double f) {
+  const Eigen::AngleAxisd r(b.linear() * a.linear().transpose());
+  Pose out = Pose::Identity();
+  out.linear() = Eigen::AngleAxisd(f * r.angle(), r.axis()).toRotationMatrix() * a.linear();
+  out.translation() = a.translation() + f * (b.translation() - a.translation());
+  return out;
+}
+
 Pose FromParameters(const double* x) {
   Pose pose = Pose::Identity();
   pose.linear() = Eigen::Quaterniond(x[0], x[1], x[2], x[3]).normalized().toRotationMatrix();
@@ -49,16 +72,23 @@ Pose FromParameters(const double* x) {
   return pose;
 }
 
-Pose RelativePose(const Sequence& seq, int j, int s) {
-  return seq.frames[j].T_world_camera.inverse() * seq.frames[s].T_world_camera;
-}
-
 void CheckInputs(const Sequence& seq, const LidarCameraOptions& options) {
   std::string error;
   if (!options.Check(&error)) throw std::invalid_argument("LidarCameraOptions: " + error);
-  if (seq.frames.size() < 2) {
-    throw InputError(seq.source, StrCat("the LiDAR calibration needs at least 2 frames (has ",
-                                        seq.frames.size(), ")"));
+  const bool stereo = options.stereo && seq.HasRight();
+  if (seq.frames.size() < (stereo ? 1u : 2u)) {
+    throw InputError(seq.source, StrCat("the LiDAR calibration needs at least 2 frames or a "
+                                        "stereo pair (has ",
+                                        seq.frames.size(), " frames)"));
+  }
+  if (options.neighbor_frames == 0 && !stereo) {
+    throw InputError(seq.source,
+                     "neighbor_frames 0 compares the scans with the stereo partners only, but the "
+                     "sequence has no right frames (read the dataset with them)");
+  }
+  if (seq.HasRight() && seq.right_frames.size() != seq.frames.size()) {
+    throw InputError(seq.source, StrCat(seq.right_frames.size(), " right frames for ",
+                                        seq.frames.size(), " frames"));
   }
   if (seq.scans.size() != seq.frames.size()) {
     throw InputError(seq.source, StrCat("the LiDAR calibration needs one scan per frame (",
@@ -85,10 +115,10 @@ Workspace Prepare(const Sequence& seq, const LidarCameraOptions& options) {
   Workspace w;
   w.scans = internal::ChooseScans(seq, options);
   if (w.scans.empty()) throw InputError(seq.source, "no scan with points to calibrate against");
-  std::vector<bool> needed(seq.frames.size(), false);
+  std::vector<bool> needed(internal::NumViews(seq), false);
   for (int s : w.scans) {
     needed[s] = true;
-    for (int j : internal::NeighbourFrames(seq, s, options)) needed[j] = true;
+    for (int j : internal::ComparedViews(seq, s, options)) needed[j] = true;
   }
   w.images = internal::BuildFrameImages(seq, needed, options);
   return w;
@@ -130,7 +160,7 @@ internal::PhotometricPatchCost* MakeCost(const Sequence& seq, const Workspace& w
   const internal::ImageLevel& ref = w.images[track.scan].levels[level];
   const Eigen::Vector2d pixel = ref.camera.Project(T * track.point_lidar);
   return new internal::PhotometricPatchCost(track.point_lidar, track.normal_lidar, pixel,
-                                            RelativePose(seq, j, track.scan), ref,
+                                            internal::RelativePose(seq, j, track.scan), ref,
                                             w.images[j].levels[level], spacing);
 }
 
@@ -171,7 +201,7 @@ ConsistencyScore Score(const Sequence& seq, const Workspace& w, const Pose& T,
 bool LidarCameraOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GE(scan_step, 1);
   URBANMVS_CHECK_OPTION_GE(max_scans, 1);
-  URBANMVS_CHECK_OPTION_GE(neighbor_frames, 1);
+  URBANMVS_CHECK_OPTION_GE(neighbor_frames, 0);
   URBANMVS_CHECK_OPTION_GE(points_per_scan, 1);
   URBANMVS_CHECK_OPTION_GE(grid_cell, 1);
   URBANMVS_CHECK_OPTION_GT(min_depth, internal::kMinProjectionDepth);
@@ -193,6 +223,8 @@ bool LidarCameraOptions::Check(std::string* error) const {
                         "must be in (0, 8]");
   URBANMVS_CHECK_OPTION_GT(loss_scale, 0.0);
   URBANMVS_CHECK_OPTION_GE(max_iterations, 1);
+  URBANMVS_CHECK_OPTION(final_passes >= 1 && final_passes <= 10, final_passes,
+                        "must be in [1, 10]");
   return true;
 }
 
@@ -226,19 +258,25 @@ RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   std::unique_ptr<ceres::Problem> problem;
-  for (int level = options.num_scales - 1; level >= 0; --level) {
-    // Points and visibility follow the current estimate.
-    const std::vector<PointTrack> tracks = PickPoints(seq, w, FromParameters(x), options);
+  // The coarse scales once each, then the finest up to final_passes times, each pass re-picking
+  // the points at the previous pass's estimate, until a pass hardly moves it.
+  std::vector<int> schedule;
+  for (int level = options.num_scales - 1; level > 0; --level) schedule.push_back(level);
+  for (int pass = 0; pass < options.final_passes; ++pass) schedule.push_back(0);
+  for (size_t stage = 0; stage < schedule.size(); ++stage) {
+    const int level = schedule[stage];
+    const Pose start = FromParameters(x);
+    // Points, their reference pixels and their visibility follow the current estimate.
+    const std::vector<PointTrack> tracks = PickPoints(seq, w, start, options);
     problem = std::make_unique<ceres::Problem>(problem_options);
     problem->AddParameterBlock(x, 7, new PoseManifold);
     int residuals = 0;
-    const Pose T = FromParameters(x);
     const double spacing = options.patch_spacing * std::ldexp(1.0, level);
     for (const PointTrack& track : tracks) {
       for (int j : track.frames) {
         auto* cost =
             new ceres::AutoDiffCostFunction<internal::PhotometricPatchCost, internal::kPatchSize,
-                                            7>(MakeCost(seq, w, track, j, T, level, spacing));
+                                            7>(MakeCost(seq, w, track, j, start, level, spacing));
         problem->AddResidualBlock(cost, &loss, x);
         ++residuals;
       }
@@ -255,9 +293,23 @@ RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
     result.iterations += static_cast<int>(summary.iterations.size());
     result.num_points = static_cast<int>(tracks.size());
     result.num_residuals = residuals;
+    const Pose solved = FromParameters(x);
+    const Eigen::Matrix<double, 6, 1> step = ExtrinsicDifference(solved, start);
     LogDebug(StrCat("calib: level ", level, ": ", tracks.size(), " points, ", residuals,
                     " residuals, cost ", summary.initial_cost, " -> ", summary.final_cost, " in ",
-                    summary.iterations.size(), " iterations"));
+                    summary.iterations.size(), " iterations; moved ",
+                    step.head<3>().norm() / kDegree, " deg, ", step.tail<3>().norm() * 100, " cm"));
+    if (level > 0) continue;
+    if (step.head<3>().norm() < kConvergedRotation &&
+        step.tail<3>().norm() < kConvergedTranslation) {
+      break;
+    }
+    // A pass that followed another one moves only part of the way to its solution when more
+    // passes follow (see kPassRelaxation); the last pass keeps its solution, which the covariance
+    // below describes.
+    if (stage > 0 && schedule[stage - 1] == 0 && stage + 1 < schedule.size()) {
+      ToParameters(Interpolate(start, solved, kPassRelaxation), x);
+    }
   }
   result.T_camera_lidar = FromParameters(x);
   const Eigen::Matrix<double, 6, 1> change =

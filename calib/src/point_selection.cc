@@ -124,19 +124,22 @@ bool DepthBuffer::Visible(double u, double v, double depth, int radius, double t
   return true;
 }
 
-std::vector<int> NeighbourFrames(const Sequence& seq, int s, const LidarCameraOptions& options) {
-  std::vector<int> frames;
+std::vector<int> ComparedViews(const Sequence& seq, int s, const LidarCameraOptions& options) {
+  std::vector<int> views;
   for (int j = std::max(0, s - options.neighbor_frames);
        j <= std::min(seq.size() - 1, s + options.neighbor_frames); ++j) {
-    if (j != s) frames.push_back(j);
+    if (j != s) views.push_back(j);
   }
-  return frames;
+  if (options.stereo && seq.HasRight() && !seq.right_frames[s].image.empty()) {
+    views.push_back(seq.size() + s);
+  }
+  return views;
 }
 
 std::vector<int> ChooseScans(const Sequence& seq, const LidarCameraOptions& options) {
   std::vector<int> all;
   for (int s = 0; s < seq.size(); s += options.scan_step) {
-    if (!seq.scans[s].points.empty() && !NeighbourFrames(seq, s, options).empty()) all.push_back(s);
+    if (!seq.scans[s].points.empty() && !ComparedViews(seq, s, options).empty()) all.push_back(s);
   }
   if (static_cast<int>(all.size()) <= options.max_scans) return all;
   std::vector<int> chosen;
@@ -223,10 +226,9 @@ std::vector<PointTrack> SelectPoints(const Sequence& seq, const std::vector<int>
         // Where each candidate is seen from the neighbouring frames.
         std::vector<std::vector<int>> seen_in(candidates.size());
         std::vector<Eigen::Vector3d> in_other(scan.points.size());
-        for (int j : NeighbourFrames(seq, s, options)) {
+        for (int j : ComparedViews(seq, s, options)) {
           const PinholeCamera& other = images[j].levels[level].camera;
-          const Pose T_j_ref =
-              seq.frames[j].T_world_camera.inverse() * seq.frames[s].T_world_camera;
+          const Pose T_j_ref = RelativePose(seq, j, s);
           for (size_t i = 0; i < in_ref.size(); ++i) in_other[i] = T_j_ref * in_ref[i];
           buffer.Build(other, in_other);
           for (size_t c = 0; c < candidates.size(); ++c) {

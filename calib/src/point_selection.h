@@ -28,7 +28,7 @@ struct PointTrack {
   // the reference camera: the patch compared around the point lies on that plane.
   Eigen::Vector3d normal_lidar = Eigen::Vector3d::Zero();
   int scan = 0;             // index of the frame whose scan it is (the reference image)
-  std::vector<int> frames;  // the other frames that see it
+  std::vector<int> frames;  // the other views (see frame_images.h) that see it
   float texture = 0;        // at its projection in the reference image
 };
 
@@ -57,10 +57,11 @@ bool FitPlane(const std::vector<Eigen::Vector3d>& points, int centre,
               Eigen::Vector3d* on_plane);
 
 // The frames (indices into seq.frames) whose scans are used: every scan_step-th, at most max_scans
-// spread evenly; each one needs a neighbouring frame.
+// spread evenly; each one needs a view to be compared in.
 std::vector<int> ChooseScans(const Sequence& seq, const LidarCameraOptions& options);
-// The frames within neighbor_frames of scan s, s itself excluded.
-std::vector<int> NeighbourFrames(const Sequence& seq, int s, const LidarCameraOptions& options);
+// The views scan s is compared in: the frames within neighbor_frames of s (s itself excluded) and,
+// with options.stereo, the stereo partner of frame s if the sequence has one with an image.
+std::vector<int> ComparedViews(const Sequence& seq, int s, const LidarCameraOptions& options);
 
 // The tracks of the scans for T_camera_lidar, at the finest level's geometry.
 std::vector<PointTrack> SelectPoints(const Sequence& seq, const std::vector<int>& scans,

@@ -1,16 +1,19 @@
 // LiDAR-camera refinement on the synthetic street, whose extrinsic is known exactly: random
 // perturbations of 2 degrees and 10 cm in random directions are undone, 5 trials.
 //
-// Measured (5 trials, error after refinement; rotation deg, translation cm, camera axes x right,
-// y down, z forward; 640 x 192 images, 16 frames, ~7-13 s per trial on 2 cores):
+// Measured with the default options (5 trials, error after refinement; rotation deg, translation
+// cm, camera axes x right, y down, z forward; 640 x 192 stereo images, 16 frames, ~15-20 s per
+// trial on 2 cores):
 //   trial |   rx      ry      rz   |  tx    ty    tz
-//     0   |  0.0245 -0.0140 -0.0139 | 0.05  0.38  1.10
-//     1   |  0.0041 -0.0208 -0.0234 | 0.12  0.05  1.32
-//     2   |  0.0020 -0.0589  0.0192 | 1.03  0.05  1.45
-//     3   |  0.0154 -0.0168 -0.0157 | -0.00 0.22  1.02
-//     4   |  0.0009 -0.0674 -0.0024 | 1.20  0.13  0.92
-//   worst |  0.0245  0.0674  0.0234 | 1.20  0.38  1.45
-// Check score (1 - correlation): true 0.155, perturbed by 1 degree / 5 cm 0.21-0.32.
+//     0   | -0.0029 -0.0226 -0.0113 | 0.21 -0.03  0.25
+//     1   | -0.0029 -0.0233 -0.0116 | 0.23 -0.03  0.24
+//     2   | -0.0030 -0.0232 -0.0112 | 0.23 -0.03  0.23
+//     3   | -0.0033 -0.0238 -0.0115 | 0.23 -0.04  0.29
+//     4   | -0.0029 -0.0231 -0.0115 | 0.22 -0.03  0.27
+//   worst |  0.0033  0.0238  0.0116 | 0.23  0.04  0.29
+// Every start lands on the same estimate (within 0.001 degree and 0.06 cm). Before the stereo
+// partners, the denser points, all 16 scans and the repeated finest passes the worst was 0.067
+// degree and 1.20 / 0.38 / 1.45 cm.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -18,6 +21,7 @@
 
 #include "calib_test_util.h"
 #include "urbanmvs/calib/lidar_camera.h"
+#include "urbanmvs/core/error.h"
 #include "urbanmvs/sim/synthetic_street.h"
 
 namespace urbanmvs::calib {
@@ -37,7 +41,8 @@ const sim::SyntheticStreet& Street() {
     options.width = 640;
     options.height = 192;
     options.num_frames = 16;
-    options.render_right = false;
+    // The stereo partners pin down the forward axis (see LidarCameraOptions::stereo).
+    options.render_right = true;
     options.keypoints_per_frame = 0;
     options.color = false;
     options.seed = 3;
@@ -68,13 +73,58 @@ TEST(LidarCameraSynthetic, RecoversTwoDegreesTenCentimetres) {
     EXPECT_GT(r.after.correlation, r.before.correlation);
   }
   const Eigen::Matrix<double, 6, 1> worst = testing::PrintWorst(errors);
+  // The bounds on every axis: 0.1 degree and 1 cm.
   for (int a = 0; a < 3; ++a) EXPECT_LT(worst(a), 0.1 * kDegree) << "rotation axis " << a;
-  EXPECT_LT(worst(4), 0.01) << "translation y";
-  // x: measured up to 1.2 cm, coupled with the yaw error (the two trade off on the facades); z
-  // (forward): only the poles, signs and end wall see it, measured 0.9-1.5 cm, a bias of about +1
-  // cm. The requested 1 cm is not met on these two axes; these are the bounds that hold.
-  EXPECT_LT(worst(3), 0.015) << "translation x";
-  EXPECT_LT(worst(5), 0.02) << "translation z";
+  for (int a = 3; a < 6; ++a) EXPECT_LT(worst(a), 0.01) << "translation axis " << a - 3;
+  // The trials converge to one estimate: their spread is far below the error bounds (measured
+  // 0.001 degree, 0.06 cm), so the result does not depend on where the refinement started.
+  Eigen::Matrix<double, 6, 1> low = errors[0], high = errors[0];
+  for (const auto& e : errors) {
+    low = low.cwiseMin(e);
+    high = high.cwiseMax(e);
+  }
+  const Eigen::Matrix<double, 6, 1> spread = high - low;
+  for (int a = 0; a < 3; ++a) EXPECT_LT(spread(a), 0.01 * kDegree) << "rotation axis " << a;
+  for (int a = 3; a < 6; ++a) EXPECT_LT(spread(a), 0.002) << "translation axis " << a - 3;
+}
+
+// The stereo partners alone (no other frame, so no pose between frames enters): what the
+// refinement sees of a rig whose cameras are calibrated against each other. Measured: at most
+// 0.005 degree and 0.1 / 0.01 / 0.3 cm (x / y / z), ~3.5 s per trial.
+TEST(LidarCameraSynthetic, StereoPartnersAloneRecoverTheExtrinsic) {
+  const Sequence& seq = Street().sequence;
+  const Pose truth = seq.T_camera_lidar;
+  std::mt19937_64 rng(17);
+  LidarCameraOptions options;
+  options.image_level = 0;
+  options.neighbor_frames = 0;
+  std::vector<Eigen::Matrix<double, 6, 1>> errors;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const Pose start = testing::Perturb(truth, 2 * kDegree, 0.10, &rng);
+    const RefinementResult r = RefineLidarCamera(seq, start, options);
+    errors.push_back(ExtrinsicDifference(r.T_camera_lidar, truth));
+    testing::PrintTrial(trial, errors.back(), r);
+  }
+  const Eigen::Matrix<double, 6, 1> worst = testing::PrintWorst(errors);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(worst(a), 0.1 * kDegree) << "rotation axis " << a;
+  for (int a = 3; a < 6; ++a) EXPECT_LT(worst(a), 0.01) << "translation axis " << a - 3;
+}
+
+// Stereo partners only (neighbor_frames 0) in a sequence without them: an error naming the
+// sequence and what it lacks, not an empty problem.
+TEST(LidarCameraSynthetic, StereoOnlyWithoutRightFramesIsAnInputError) {
+  Sequence seq = Street().sequence;
+  seq.right_frames.clear();
+  LidarCameraOptions options;
+  options.image_level = 0;
+  options.neighbor_frames = 0;
+  try {
+    ScoreLidarCamera(seq, seq.T_camera_lidar, options);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "synthetic");
+    EXPECT_NE(e.problem().find("no right frames"), std::string::npos) << e.what();
+  }
 }
 
 // The check score (1 - correlation) of the true extrinsic against perturbed ones.
@@ -91,7 +141,7 @@ TEST(LidarCameraSynthetic, CheckScoreSeparatesTrueFromPerturbed) {
     std::printf("score: true extrinsic %.4f, perturbed %d: %.4f\n", truth, trial, score);
     best_perturbed = std::min(best_perturbed, score);
   }
-  // Measured: true 0.155, perturbed 0.21-0.32.
+  // Measured: true 0.136, perturbed 0.196-0.292.
   EXPECT_GT(best_perturbed, 1.3 * truth);
 }
 

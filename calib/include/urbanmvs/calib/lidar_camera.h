@@ -1,11 +1,12 @@
 // LiDAR-to-camera extrinsic from the data of a drive: refinement and a quick check.
 //
 // A LiDAR point of the scan recorded with frame s lands, through the extrinsic T_camera_lidar and
-// the known camera poses, at one world point; the images of the frames around s see that point at
-// its projections. With the right extrinsic the point lies on the surface every camera sees, so
-// the images agree there; with a wrong one it floats off the surface and each camera sees another
-// spot behind it (parallax), so the images disagree. RefineLidarCamera minimises that photometric
-// disagreement over the 6 degrees of freedom of T_camera_lidar with Ceres:
+// the known camera poses, at one world point; the images of the frames around s, and the stereo
+// partner of frame s when the sequence has one, see that point at its projections. With the right
+// extrinsic the point lies on the surface every camera sees, so the images agree there; with a
+// wrong one it floats off the surface and each camera sees another spot behind it (parallax), so
+// the images disagree. RefineLidarCamera minimises that photometric disagreement over the 6
+// degrees of freedom of T_camera_lidar with Ceres:
 //  - points are picked where the image of frame s has texture (a flat patch constrains nothing),
 //    one per grid cell drawn at random so that they cover the image and do not sit on the
 //    gradient maxima of the current extrinsic (which would bias the solution towards it), within
@@ -18,13 +19,17 @@
 //    their mean removed (an exposure offset does not count) and are subtracted. A fixed
 //    reference pixel keeps the cost unbiased (points cannot lower it by sliding onto flat image
 //    areas). Images are sampled by ceres::BiCubicInterpolator on a Gaussian scale space (coarse
-//    to fine, points re-picked and visibility recomputed at each scale); robust (Huber) loss
-//    against outliers (moving objects, reflections, misjudged occlusion);
+//    to fine, points re-picked and visibility recomputed at each scale, the finest solved a few
+//    times until the points picked for the estimate reproduce it); robust (Huber) loss against
+//    outliers (moving objects, reflections, misjudged occlusion);
 //  - T_camera_lidar is a quaternion + translation on ceres::ProductManifold<QuaternionManifold,
 //    EuclideanManifold<3>>; its uncertainty comes from ceres::Covariance at the solution.
 // What can be observed depends on the scene: a point moved along the surface it lies on stays
 // consistent, so on a straight road lined with walls a translation along the road is weakly
-// constrained (only surfaces facing the car see it); RefinementResult::sigma says how weakly.
+// constrained (only surfaces facing the car see it, and the driving motion gives them little
+// parallax: the stereo partners' sideways baseline gives them more); RefinementResult::sigma
+// says how weakly (as a lower bound: on KITTI the estimates of quarters of a drive spread about
+// three times more than it says).
 //
 // Axes are those of the camera (x right, y down, z forward): the rotation change is the rotation
 // vector of R_new R_old^T, the translation change is t_new - t_old (where the LiDAR's origin sits
@@ -44,16 +49,28 @@ struct LidarCameraOptions {
   // ---- Which data -----------------------------------------------------------------------------
   // Scans used: every scan_step-th scan of the sequence (>= 1), at most max_scans of them spread
   // evenly over it (>= 1). Every frame within neighbor_frames of a used scan needs its image.
+  // Each scan adds points on other surfaces: on the synthetic street, 12 of its 16 scans leave
+  // the forward translation off by 1-1.4 cm where all 16 recover it to 0.3 cm.
   int scan_step = 1;
-  int max_scans = 12;
-  // Frames before and after a scan's own frame into which its points are projected, >= 1.
+  int max_scans = 16;
+  // Frames before and after a scan's own frame into which its points are projected, >= 0 (0:
+  // the stereo partners only).
   int neighbor_frames = 2;
+  // Also compare each scan with the stereo partner of its own frame (Sequence::right_frames, when
+  // the sequence has them; ignored otherwise): taken at the same instant, so no error of the
+  // poses, of the timing or of the scan's motion compensation enters, and from a sideways
+  // baseline, which gives parallax to the surfaces ahead (the driving motion gives them almost
+  // none): it is what pins down the forward translation (synthetic street: 0.1-1.0 cm without,
+  // 0.2-0.3 cm with).
+  bool stereo = true;
 
   // ---- Points ---------------------------------------------------------------------------------
   int points_per_scan = 1500;  // points kept per scan, >= 1
-  // Pixels (finest level): at most one point per grid cell of this size, drawn at random among the
-  // textured ones, >= 1.
-  int grid_cell = 8;
+  // Pixels (full resolution): at most one point per grid cell of this size, drawn at random among
+  // the textured ones, >= 1. Dense points average the LiDAR's range noise over more planes (the
+  // translation is only as good as the surfaces' depths): on the synthetic street 8 leaves up to
+  // 1.1 cm along z, 4 at most 0.3 cm.
+  int grid_cell = 4;
   double min_depth = 3.0;   // metres, depth in the scan's own camera, > 0
   double max_depth = 35.0;  // metres, > min_depth
   // Grey levels per pixel: least texture at a point's projection in its own frame, >= 0; the
@@ -100,7 +117,15 @@ struct LidarCameraOptions {
   // samples), > 0; pairs beyond it count linearly (moving objects, misjudged occlusion).
   double loss_scale = 30.0;
   int max_iterations = 50;  // Levenberg-Marquardt iterations per pyramid level, >= 1
-  int num_threads = 0;      // <= 0: DefaultNumThreads()
+  // Solves of the finest scale, in [1, 10]. Each pass re-picks the points, their reference pixels
+  // and their visibility at the previous pass's estimate (the first one starts from a blurred
+  // scale's estimate, a centimetre or two off); every pass but the first and the last goes only
+  // half way to its solution (full steps oscillate along the weak yaw / sideways direction), and
+  // they stop once one moves the extrinsic by less than 0.005 degree and 0.5 mm. On the synthetic
+  // street 1 pass leaves up to 0.6 cm along x and z, the 5 starts 0.2 cm apart; 4 passes at most
+  // 0.3 cm, the starts 0.06 cm apart.
+  int final_passes = 4;
+  int num_threads = 0;  // <= 0: DefaultNumThreads()
 
   bool Check(std::string* error) const;
 };
@@ -111,6 +136,7 @@ void VisitFields(LidarCameraOptions& o, V& v) {
   v("scan_step", o.scan_step);
   v("max_scans", o.max_scans);
   v("neighbor_frames", o.neighbor_frames);
+  v("stereo", o.stereo);
   v("points_per_scan", o.points_per_scan);
   v("grid_cell", o.grid_cell);
   v("min_depth", o.min_depth);
@@ -129,6 +155,7 @@ void VisitFields(LidarCameraOptions& o, V& v) {
   v("patch_spacing", o.patch_spacing);
   v("loss_scale", o.loss_scale);
   v("max_iterations", o.max_iterations);
+  v("final_passes", o.final_passes);
   v("num_threads", o.num_threads);
 }
 
@@ -168,8 +195,10 @@ struct RefinementResult {
 };
 
 // Refines T_camera_lidar (LiDAR -> the frames' camera) from `initial`. The sequence needs poses,
-// images and one scan per frame. Throws std::invalid_argument for bad options and InputError
-// (naming seq.source) for a sequence without scans or images, or with too few usable points.
+// images and one scan per frame; its right frames (with images), when present, add the stereo
+// comparisons (LidarCameraOptions::stereo). Throws std::invalid_argument for bad options and
+// InputError (naming seq.source) for a sequence without scans or images, with too few usable
+// points, or without right frames when neighbor_frames is 0.
 RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
                                    const LidarCameraOptions& options = {});
 
