@@ -15,14 +15,16 @@
 // (Before the stereo partners, the denser points and the repeated finest passes: rotation up to
 // 0.19 degree, x -4.2 to -5.7 cm, y 0.45 cm, z up to 7.7 cm.) Rotation meets 0.3 degree and y
 // 3 cm; x misses 3 cm: every start lands 7-8 cm from KITTI's x (sigma 0.5 cm). That is the
-// optimum of the data, not of the start nor of a setting: the stereo partners alone (no pose
-// between frames) put it at -5.8 cm, the motion alone (no stereo) at -5.4 cm, full resolution at
-// -6.7 cm, 4-frame blocks of the drive at -4 to -13 cm; correcting the Velodyne's known 0.2
-// degree elevation error moves the pitch by 0.2 degree and x not at all. x does move with the
-// scale of the poses (+0.8 cm per +0.1 %), but the scans' own motion (ICP between consecutive
-// scans) matches the poses' to 0.1 +- 0.2 %. z (forward) is weakly observable: the stereo
-// partners alone put it at +12 cm, the motion alone at -3 to -8 cm, and the trials split between
-// -3 and +7.6 cm.
+// optimum of the data, not of the start nor of a setting (measured from KITTI's Tr, x in cm):
+// the stereo partners alone, where no pose between frames enters, -5.8; the motion alone -5.4;
+// full resolution -7.1; finest blur 0 or 1 pixel -7.2 / -7.8; stricter occlusion tests -7.5 to
+// -7.7; 1 or 3 neighbour frames -6.5 / -8.5; depths below 20 m -6.1, above 8 m -6.6; quarters of
+// the drive -13.5, -6.1, -5.3, -5.3 (their spread is several times their sigma);
+// the Velodyne's known 0.2 degree elevation error corrected: pitch -0.21 degree, x -5.9. x does
+// follow the scale of the poses (+0.6 cm per +0.1 %), but the scans' own motion (ICP between
+// consecutive scans) matches the poses' to 0.1 +- 0.2 %. z (forward) is weakly observable: the
+// stereo partners alone put it at +13 cm, the motion alone at -3.5 cm, and the trials split
+// between -3 and +7.6 cm.
 // Check score (1 - correlation): KITTI's 0.124, perturbed by 1 degree / 5 cm 0.136-0.279.
 #include <gtest/gtest.h>
 
@@ -101,9 +103,9 @@ TEST(LidarCameraKitti, CheckScoreSeparatesTrueFromPerturbed) {
     std::printf("score: KITTI's extrinsic %.4f, perturbed %d: %.4f\n", truth, trial, score);
     best_perturbed = std::min(best_perturbed, score);
   }
-  // Measured: KITTI's 0.124, perturbed 0.136-0.279 (the refined extrinsic scores ~0.115). Every
-  // perturbed one scores worse, but the margin of the weakest (a perturbation mostly along the
-  // weak axes) is only 0.012.
+  // Measured: KITTI's 0.124, perturbed 0.136-0.279 (the refined extrinsic scores 0.112-0.115).
+  // Every perturbed one scores worse, but the margin of the weakest (a perturbation mostly along
+  // the weak axes) is only 0.012.
   EXPECT_GT(best_perturbed, truth + 0.01);
 }
 

@@ -28,8 +28,8 @@
 // consistent, so on a straight road lined with walls a translation along the road is weakly
 // constrained (only surfaces facing the car see it, and the driving motion gives them little
 // parallax: the stereo partners' sideways baseline gives them more); RefinementResult::sigma
-// says how weakly (as a lower bound: on KITTI the estimates of quarters of a drive spread about
-// three times more than it says).
+// says how weakly (as a lower bound: on KITTI the estimates from quarters of a drive spread
+// several times more than their sigma).
 //
 // Axes are those of the camera (x right, y down, z forward): the rotation change is the rotation
 // vector of R_new R_old^T, the translation change is t_new - t_old (where the LiDAR's origin sits
