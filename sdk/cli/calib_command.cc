@@ -20,12 +20,13 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180;
 // Default --max-score: 1 - mean correlation above which `check` fails. Measured with the default
-// options on KITTI odometry 04 (all 51 frames): 0.148 with KITTI's extrinsic; rotated by 1 degree
-// about the camera's x axis (pitch) 0.293, about z (roll) 0.203, about y (yaw) with 5 cm along x
-// 0.172, 10 cm along x alone 0.151. So the check refuses a pitch or roll error of a degree, but yaw
-// and translation errors of that size only show up in `refine-lidar`. The synthetic street: 0.155
-// true, 0.39-0.48 off by 2 degrees / 10 cm. Other cameras and scenes may need their own value.
-constexpr double kDefaultMaxScore = 0.2;
+// options (stereo partners on) on KITTI odometry 04 (all 51 frames): 0.124 with KITTI's extrinsic;
+// rotated by 1 degree about the camera's x axis (pitch) 0.294, about z (roll) 0.172, about y (yaw)
+// with 5 cm along x 0.144, 10 cm along x alone 0.128. So the check refuses a pitch or roll error of
+// a degree, but yaw and translation errors of that size only show up in `refine-lidar`. The
+// synthetic street: 0.136 true, 0.196-0.292 off by 2 degrees / 10 cm. Other cameras and scenes may
+// need their own value.
+constexpr double kDefaultMaxScore = 0.16;
 // `check` exits with this when the score is above --max-score (1 and 2 are errors and usage).
 constexpr int kCheckFailed = 3;
 
@@ -49,7 +50,7 @@ const char kUsage[] =
     "                 yaw and translation errors of that size need refine-lidar to show.\n"
     "\n"
     "  --out RIG.yaml   rig YAML to write (refine-lidar; default: print the correction only)\n"
-    "  --max-score X    check: largest accepted score, in [0, 2] (default 0.2)\n"
+    "  --max-score X    check: largest accepted score, in [0, 2] (default 0.16)\n"
     "  --config FILE    YAML with a calib: section (configs/default.yaml lists its keys)\n"
     "  --frames A:B     frame numbers A to B inclusive (default all)\n";
 
@@ -78,6 +79,7 @@ Input Load(const Args& args) {
   dataset.last_frame = last;
   dataset.grey = true;
   dataset.load_scans = true;
+  dataset.load_right = in.options.stereo;  // the same-instant stereo partners of the scans
   std::printf("reading the rig of %s\n", path.c_str());
   std::fflush(stdout);
   in.rig = calib::ReadDatasetRig(path);

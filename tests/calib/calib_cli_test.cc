@@ -141,7 +141,8 @@ TEST(CalibCli, CheckAndRefineOnKitti) {
   const std::string calib = ReadText(data + "/calib.txt");
   const Pose truth = ReadTr(calib);
   // 1 degree of pitch and 5 cm to the right, in camera axes (the check sees pitch and roll best:
-  // a degree of yaw with 5 cm scores 0.171 here, below the default --max-score).
+  // KITTI's extrinsic scores 0.126 here, a degree of yaw with 5 cm 0.136, below the default
+  // --max-score).
   Pose wrong = truth;
   wrong.linear() =
       Eigen::AngleAxisd(1 * testing::kDegree, Eigen::Vector3d::UnitX()).toRotationMatrix() *
