@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "args.h"
+#include "config_sections.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/timer.h"
@@ -80,6 +81,7 @@ int RunAblation(int argc, char** argv) {
   config.Read("dataset", &dataset);
   config.Read("patch_match", &base);
   config.Read("refine", &refiner_options);
+  config.CheckNoUnusedKeys(ConfigSections());
   if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &base.backend)) {
     throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
   }

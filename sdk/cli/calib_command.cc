@@ -7,6 +7,7 @@
 #include <string>
 
 #include "args.h"
+#include "config_sections.h"
 #include "urbanmvs/calib/kitti_rig.h"
 #include "urbanmvs/calib/lidar_camera.h"
 #include "urbanmvs/calib/rig.h"
@@ -68,7 +69,7 @@ Input Load(const Args& args) {
   if (args.Has("config")) {
     const io::Config config = io::Config::Load(args.Get("config"));
     config.Read("calib", &in.options);
-    config.CheckNoUnusedKeys();
+    config.CheckNoUnusedKeys(ConfigSections());
   }
   std::string error;
   if (!in.options.Check(&error)) throw UsageError("calib." + error);

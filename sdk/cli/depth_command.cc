@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "args.h"
+#include "config_sections.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
@@ -25,17 +26,16 @@ namespace {
 const char kUsage[] =
     "usage: urbanmvs depth DATASET --out DIR [--config FILE] [--frames A:B] [--backend cpu|cuda]\n"
     "\n"
-    "Runs PatchMatch MVS (the schedule of the config's patch_match: section, with the refiner of "
-    "its\n"
-    "refine: section after every level when patch_match.refine is on) over the frames of a KITTI\n"
-    "odometry or raw dataset and writes per frame, named after the image:\n"
+    "Runs PatchMatch MVS (the schedule of the config's patch_match: section, with the refiner\n"
+    "of its refine: section after every level when patch_match.refine is on) over the frames\n"
+    "of a KITTI odometry or raw dataset and writes per frame, named after the image:\n"
     "  DIR/depth/NAME.depth.bin, DIR/normal/NAME.normal.bin  COLMAP dense arrays (float32)\n"
     "  DIR/depth/NAME.png                                  16-bit PNG, depth * 256 (KITTI)\n"
     "  DIR/cost/NAME.cost.bin                              matching cost, 1 - NCC\n"
     "  DIR/preview/NAME.png                                colourized depth (1-80 m)\n"
     "\n"
-    "  --config FILE     YAML with dataset:, patch_match: and refine: sections "
-    "(configs/default.yaml)\n"
+    "  --config FILE     YAML with dataset:, patch_match: and refine: sections\n"
+    "                    (configs/default.yaml)\n"
     "  --frames A:B      frame numbers A to B inclusive (A: = to the end)\n"
     "  --backend B       cpu or cuda (overrides the config)\n"
     "  --quiet           warnings and errors only\n";
@@ -60,7 +60,7 @@ int RunDepth(int argc, char** argv) {
     config.Read("dataset", &dataset);
     config.Read("patch_match", &options);
     config.Read("refine", &refiner_options);
-    config.CheckNoUnusedKeys();
+    config.CheckNoUnusedKeys(ConfigSections());
   }
   const auto range = args.GetRange("frames", {dataset.first_frame, dataset.last_frame});
   dataset.first_frame = range.first;

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "args.h"
+#include "config_sections.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/export/map_export.h"
 #include "urbanmvs/io/config.h"
@@ -34,7 +35,11 @@ int RunExport(int argc, char** argv) {
   if (args.Positional().size() != 1) throw UsageError("expected one MAP_DIR (see --help)");
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
   map_export::ExportOptions options;
-  if (args.Has("config")) io::Config::Load(args.Get("config")).Read("export", &options);
+  if (args.Has("config")) {
+    const io::Config config = io::Config::Load(args.Get("config"));
+    config.Read("export", &options);
+    config.CheckNoUnusedKeys(ConfigSections());
+  }
   if (args.Has("ply")) options.ply = true;
   if (args.Has("las")) options.las = true;
   std::string error;

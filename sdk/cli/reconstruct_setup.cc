@@ -1,5 +1,6 @@
 #include "reconstruct_setup.h"
 
+#include "config_sections.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/io/config.h"
@@ -26,7 +27,7 @@ ReconstructSetup ReadReconstructSetup(const Args& args) {
   config.Read("export", &s.export_options);
   s.provider = args.Has("seeds") ? sensors::CreateSeedProvider(args.Get("seeds"), config)
                                  : sensors::CreateSeedProvider(config);
-  config.CheckNoUnusedKeys();
+  config.CheckNoUnusedKeys(ConfigSections());
   if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &s.patch_match.backend)) {
     throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
   }

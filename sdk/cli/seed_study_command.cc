@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "args.h"
+#include "config_sections.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/io/config.h"
@@ -234,7 +235,7 @@ int RunSeedStudy(int argc, char** argv) {
   }
   SeedsSection seeds_section;
   config.Read("seeds", &seeds_section);
-  config.CheckNoUnusedKeys();
+  config.CheckNoUnusedKeys(ConfigSections());
 
   dataset.load_scans = true;
   dataset.load_right = dataset.load_right || needs_right;

@@ -5,3 +5,4 @@ urbanmvs_add_test(depth_command_test
   SOURCES depth_command_test.cc ${PROJECT_SOURCE_DIR}/sdk/cli/depth_command.cc
   DEPS urbanmvs::mvs urbanmvs::refine urbanmvs::eval urbanmvs::io urbanmvs::sim urbanmvs_cli_args
   TIMEOUT 600)
+target_include_directories(configs_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/cli)

@@ -1,12 +1,16 @@
 // The shipped configs are valid and stay in step with the Options structs: configs/default.yaml
 // holds every key of every section with exactly the structs' defaults, and configs/kitti.yaml reads
 // without unknown keys.
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "config_sections.h"
 #include "test_data.h"
 #include "urbanmvs/calib/lidar_camera.h"
 #include "urbanmvs/export/map_export.h"
@@ -80,9 +84,20 @@ TEST(Configs, DefaultYamlHoldsEveryKeyWithTheStructDefaults) {
     const size_t at = text.find("\n" + key + ":", begin);
     EXPECT_TRUE(at != std::string::npos && at < end) << section << "." << key << " missing";
   }
-  for (const char* name :
-       {"dataset", "patch_match", "refine", "seeds", "fusion", "map", "export", "calib"}) {
-    EXPECT_TRUE(config.Has(name)) << name;
+  // The CLI's list of sections (each command leaves the others' alone) is the file's, plus the
+  // seed study's own seed_study: section (not part of a pipeline run).
+  std::vector<std::string> sections;
+  for (const std::string& name : cli::ConfigSections()) {
+    if (name != "seed_study") sections.push_back(name);
+  }
+  EXPECT_EQ(sections, std::vector<std::string>({"dataset", "patch_match", "refine", "seeds",
+                                                "fusion", "map", "export", "calib"}));
+  for (const std::string& name : sections) EXPECT_TRUE(config.Has(name)) << name;
+  std::istringstream top(text);
+  for (std::string line; std::getline(top, line);) {
+    if (line.empty() || line[0] == ' ' || line[0] == '#') continue;
+    const std::string name = line.substr(0, line.find(':'));
+    EXPECT_NE(std::find(sections.begin(), sections.end(), name), sections.end()) << name;
   }
 }
 

@@ -3,6 +3,7 @@
 // bad input.
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -115,6 +116,22 @@ TEST(DepthCommand, AppliesTheRefinerOfTheConfig) {
   int changed = 0;
   for (size_t k = 0; k < ref.num_pixels(); ++k) changed += ref.data()[k] != raw.data()[k];
   EXPECT_GT(changed, static_cast<int>(ref.num_pixels() / 10));
+}
+
+// One config file serves every command: sections other commands read are left alone, a misspelt
+// section is not.
+TEST(DepthCommand, AcceptsTheSectionsOfOtherCommands) {
+  const Files& f = StreetFiles();
+  std::ifstream in(f.config);
+  const std::string fast((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string shared =
+      WriteConfig("shared.yaml", fast + "fusion:\n  min_views: 2\nmap:\n  tile_size: 20.0\n");
+  EXPECT_EQ(Depth({f.street, "--config", shared, "--out", f.dir + "/out_shared", "--frames", "1:2",
+                   "--quiet"}),
+            0);
+  const std::string typo = WriteConfig("section_typo.yaml", fast + "fusoin:\n  min_views: 2\n");
+  const std::string e = ErrorOf<InputError>({f.street, "--config", typo, "--out", f.dir + "/x"});
+  EXPECT_NE(e.find("unknown key 'fusoin'"), std::string::npos) << e;
 }
 
 TEST(DepthCommand, BadInputGivesOneLineErrors) {

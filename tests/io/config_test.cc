@@ -135,6 +135,18 @@ TEST(Config, UnknownKeysAreReportedWithTheirLines) {
   const Config one = Config::FromString("mvs:\n  foo: 1\n", "one.yaml");
   one.Read("mvs", &o);
   ExpectInputError([&] { one.CheckNoUnusedKeys(); }, "one.yaml", "unknown key 'mvs.foo' (line 2)");
+  // Sections of other commands, never read here, are left to them; unknown keys of the sections
+  // read and unknown sections are still errors.
+  EXPECT_THROW(config.CheckNoUnusedKeys({"fusion"}), InputError);
+  const Config shared = Config::FromString(
+      "mvs:\n  num_iterations: 2\nfusion:\n  min_views: 3\nfusoin:\n  min_views: 3\n", "s.yaml");
+  shared.Read("mvs", &o);
+  ExpectInputError([&] { shared.CheckNoUnusedKeys({"fusion"}); }, "s.yaml",
+                   "unknown key 'fusoin' (line 5)");
+  const Config clean =
+      Config::FromString("mvs:\n  num_iterations: 2\nfusion:\n  min_views: 3\n", "c.yaml");
+  clean.Read("mvs", &o);
+  EXPECT_NO_THROW(clean.CheckNoUnusedKeys({"fusion"}));
 }
 
 TEST(Config, TypeErrorsNameFileKeyAndLine) {

@@ -187,9 +187,10 @@ TEST(KittiSeeds, SeededRunsReduceTheRmseAtHalfResolution) {
 // Issue 4's criterion (5 % of the LiDAR points as seeds, scored on the other 95 %: dense Abs Rel at
 // most half of the unseeded run's) at the scale the CPU allows: the full schedule of
 // configs/kitti.yaml at quarter resolution (306 x 92), frames 5..16 reconstructed and 6..15 scored.
-// Measured: unseeded Abs Rel 0.219, RMSE 11.39 m; seeded 0.081, 6.41 m. With the seed prior at the
-// planar prior's weight (seed_prior_weight 1) the seeded run stayed at 0.128: PatchMatch left the
-// seeded pixels at three times the seeds' own error.
+// Measured (kitti.yaml of 2026-12-13: seed_prior_weight 8, tau 8, N_geom 3): unseeded Abs Rel
+// 0.2015, RMSE 11.21 m; seeded 0.0714, 6.07 m; inside the seeds 0.0235 (the seeds' own 0.0236).
+// With the seed prior at the planar prior's weight (seed_prior_weight 1) the seeded run stayed at
+// 0.128: PatchMatch left the seeded pixels at three times the seeds' own error.
 TEST(KittiSeeds, FivePercentLidarSeedsHalveTheAbsRelAtQuarterResolution) {
   URBANMVS_REQUIRE_DATA(dir, "kitti_odometry_04");
   const Sequence seq = DownsampleSequence(ReadKitti(dir, 5, 16, true), 4);

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
@@ -327,9 +328,15 @@ std::vector<std::string> Config::UnusedKeys() const {
   return keys;
 }
 
-void Config::CheckNoUnusedKeys() const {
+void Config::CheckNoUnusedKeys(const std::vector<std::string>& other_sections) const {
   std::vector<std::pair<std::string, int>> unused;
   CollectUnused(*state_, state_->root, "", &unused);
+  unused.erase(std::remove_if(unused.begin(), unused.end(),
+                              [&](const std::pair<std::string, int>& u) {
+                                return std::find(other_sections.begin(), other_sections.end(),
+                                                 u.first) != other_sections.end();
+                              }),
+               unused.end());
   if (unused.empty()) return;
   std::string problem = unused.size() == 1 ? "unknown key " : "unknown keys ";
   for (size_t i = 0; i < unused.size(); ++i) {

@@ -94,8 +94,10 @@ class Config {
   // section is reported once (by its own key).
   std::vector<std::string> UnusedKeys() const;
   // Throws InputError(path, "unknown key 'mvs.foo' (line 12)") (all of them, comma-separated) if
-  // any.
-  void CheckNoUnusedKeys() const;
+  // any. Top-level sections named in `other_sections` that were never read are not reported: one
+  // file configures several commands, and each checks the sections it reads (a key of an unknown
+  // section, or an unknown key of a section read, is still an error).
+  void CheckNoUnusedKeys(const std::vector<std::string>& other_sections = {}) const;
   const std::string& source() const;
 
  private:
