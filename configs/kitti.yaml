@@ -24,4 +24,4 @@ patch_match:
 # instead of 0.130 on odometry 04 (docs/BENCHMARKS.md, 2026-12-13).
 refine:
   max_neighbors: 8
-  num_iterations: 40
+  num_iterations: 70

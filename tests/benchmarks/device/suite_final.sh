@@ -6,10 +6,15 @@ run mvs_cuda_test 240 $B mvs_cuda_test
 run refine_cuda_test 120 $B refine_cuda_test
 run refine_bench_default 60 $B refine_benchmark --backend cuda --json "$OUT/json/refine_default.json"
 run refine_bench_kitti 60 $B refine_benchmark --backend cuda --config configs/kitti.yaml --json "$OUT/json/refine_kitti.json"
+for it in 40 60 80; do  # kitti.yaml's graph with other iteration counts
+  sed "s/^  num_iterations: .*/  num_iterations: $it/" configs/kitti.yaml >"$OUT/ref_it$it.yaml"
+  run refine_bench_it$it 60 $B refine_benchmark --backend cuda --config "$OUT/ref_it$it.yaml" --json "$OUT/json/refine_it$it.json"
+done
 P="$B patch_match_benchmark --backend cuda --quiet"
+run pm_kitti_ref_it40 120 $P --config "$OUT/ref_it40.yaml" --refine --json "$OUT/json/pm_kitti_ref_it40.json"
 run pm_kitti_ref 120 $P --config configs/kitti.yaml --refine --json "$OUT/json/pm_kitti_ref.json"
 run pm_kitti 120 $P --config configs/kitti.yaml --json "$OUT/json/pm_kitti.json"
-sed -e 's/max_neighbors: 8$/max_neighbors: 20/' -e 's/num_iterations: 40$/num_iterations: 60/' configs/kitti.yaml >"$OUT/ref_default.yaml"
+sed -e 's/^  max_neighbors: .*/  max_neighbors: 20/' -e 's/^  num_iterations: .*/  num_iterations: 60/' configs/kitti.yaml >"$OUT/ref_default.yaml"
 run pm_kitti_ref_default 120 $P --config "$OUT/ref_default.yaml" --refine --json "$OUT/json/pm_kitti_ref_default.json"
 run pm_kitti_ref_geom2 120 $P --config configs/kitti.yaml --refine --set num_geom_iterations=2 --json "$OUT/json/pm_kitti_ref_geom2.json"
 run pm_kitti_ref_geom2_lrep0.3 120 $P --config configs/kitti.yaml --refine --set num_geom_iterations=2,lambda_rep=0.3 --json "$OUT/json/pm_kitti_ref_geom2_lrep03.json"

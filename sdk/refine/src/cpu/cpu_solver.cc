@@ -105,9 +105,11 @@ class CpuSolver final : public Solver {
       stats.edges = total;
       for (int i = 0; i < v.n; ++i) stats.nodes += impl::IsNode(v, i) ? 1 : 0;
     }
-    const bool default_slots = impl::UseDefaultSlots(v.p);
+    const int slots = impl::SlotsFor(v.p);
     for (const impl::IterationParams& it : input.schedule) {
-      if (default_slots) {
+      if (slots == impl::kSparseSlots) {
+        rows([&](int i) { impl::DualUpdate<impl::kSparseSlots>(v, it, i); });
+      } else if (slots == impl::kDefaultSlots) {
         rows([&](int i) { impl::DualUpdate<impl::kDefaultSlots>(v, it, i); });
       } else {
         rows([&](int i) { impl::DualUpdate<impl::kMaxDegree>(v, it, i); });

@@ -139,9 +139,11 @@ void ComputeSteps(const impl::LevelView& v, cudaStream_t stream) {
 
 void Iterate(const impl::LevelView& v, const impl::IterationParams* schedule, int iterations,
              cudaStream_t stream) {
-  const bool default_slots = impl::UseDefaultSlots(v.p);
+  const int slots = impl::SlotsFor(v.p);
   for (int k = 0; k < iterations; ++k) {
-    if (default_slots) {
+    if (slots == impl::kSparseSlots) {
+      DualKernel<impl::kSparseSlots><<<Grid(v), kBlock, 0, stream>>>(v, schedule[k]);
+    } else if (slots == impl::kDefaultSlots) {
       DualKernel<impl::kDefaultSlots><<<Grid(v), kBlock, 0, stream>>>(v, schedule[k]);
     } else {
       DualKernel<impl::kMaxDegree><<<Grid(v), kBlock, 0, stream>>>(v, schedule[k]);

@@ -152,9 +152,15 @@ UMVS_HD void DualUpdate(const LevelView& v, const IterationParams& it, int i) {
   v.acc[i] = {a_rho, a_gx, a_gy, 0.f};
 }
 
-// The unrolled variants: the default graph (20 neighbours) and the largest.
+// The unrolled variants: a sparse graph (up to 8 neighbours), the default graph (20) and the
+// largest. Unused slots add exact zeros, so every variant gives the same numbers; the smaller ones
+// only do less work (the projection's Newton steps loop over all slots).
+constexpr int kSparseSlots = 8;
 constexpr int kDefaultSlots = 20;
-inline bool UseDefaultSlots(const LevelParams& p) { return p.max_degree <= kDefaultSlots; }
+inline int SlotsFor(const LevelParams& p) {
+  return p.max_degree <= kSparseSlots ? kSparseSlots
+                                      : (p.max_degree <= kDefaultSlots ? kDefaultSlots : kMaxDegree);
+}
 
 // Primal descent of node i with the prox of the data term (soft threshold towards rho_hat with
 // threshold t T_rho c_i) and of the box, then the extrapolation.
