@@ -97,14 +97,13 @@ TEST(RefineSynthetic, EnergyWithinOnePercentOfALongSolve) {
   ExpectCloseToALongSolve(Defaults(), 1.01);
 }
 
-// The sparser graph and shorter schedule of configs/kitti.yaml (8 neighbours, 40 iterations: the
-// one within the GPU time budget) stops further from its optimum: measured 1.0229 and 1.0215 (50
-// iterations: 1.016; other step schedules were worse).
-TEST(RefineSynthetic, KittiConfigurationWithinThreePercentOfALongSolve) {
+// The sparser graph of configs/kitti.yaml (8 neighbours, 70 iterations) converges as well: measured
+// 1.0095 and 1.0089 (40 iterations 1.023, 60 iterations 1.012; other step schedules were worse).
+TEST(RefineSynthetic, KittiConfigurationWithinOnePercentOfALongSolve) {
   RefinerOptions o = Defaults();
   io::Config::Load(urbanmvs::testing::SourceDir() + "/configs/kitti.yaml").Read("refine", &o);
   ASSERT_LT(o.max_neighbors, RefinerOptions().max_neighbors);
-  ExpectCloseToALongSolve(o, 1.03);
+  ExpectCloseToALongSolve(o, 1.01);
 }
 
 // The box outline is both a depth step (6 m in front of 13-17 m) and an intensity edge, so the
