@@ -158,8 +158,9 @@ UMVS_HD void DualUpdate(const LevelView& v, const IterationParams& it, int i) {
 constexpr int kSparseSlots = 8;
 constexpr int kDefaultSlots = 20;
 inline int SlotsFor(const LevelParams& p) {
-  return p.max_degree <= kSparseSlots ? kSparseSlots
-                                      : (p.max_degree <= kDefaultSlots ? kDefaultSlots : kMaxDegree);
+  return p.max_degree <= kSparseSlots
+             ? kSparseSlots
+             : (p.max_degree <= kDefaultSlots ? kDefaultSlots : kMaxDegree);
 }
 
 // Primal descent of node i with the prox of the data term (soft threshold towards rho_hat with
