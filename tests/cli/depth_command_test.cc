@@ -31,15 +31,9 @@ int Depth(std::vector<std::string> args, std::string* out = nullptr) {
   return ::urbanmvs::testing::RunCommand(RunDepth, "depth", std::move(args), out);
 }
 
-// The message of the exception of type E a run throws ("" if it throws none of that type).
 template <class E>
-std::string ErrorOf(const std::vector<std::string>& args) {
-  try {
-    Depth(args);
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "";
+std::string ErrorOf(std::vector<std::string> args) {
+  return ::urbanmvs::testing::CommandError<E>(RunDepth, "depth", std::move(args));
 }
 
 // A 160 x 48 street of 4 frames and a one-scale schedule, written once.

@@ -31,13 +31,8 @@ int Eval(std::vector<std::string> args, std::string* out = nullptr) {
 }
 
 // The InputError message of a failing run ("" if it did not fail that way).
-std::string EvalError(const std::vector<std::string>& args) {
-  try {
-    Eval(args);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+std::string EvalError(std::vector<std::string> args) {
+  return ::urbanmvs::testing::CommandError<InputError>(cli::RunEval, "eval", std::move(args));
 }
 
 // A KITTI-style depth PNG: 16 bits, depth * 256, 0 = none.

@@ -29,13 +29,8 @@ int Export(std::vector<std::string> args, std::string* out = nullptr) {
 }
 
 template <class E>
-std::string ErrorOf(const std::vector<std::string>& args) {
-  try {
-    Export(args);
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "";
+std::string ErrorOf(std::vector<std::string> args) {
+  return ::urbanmvs::testing::CommandError<E>(cli::RunExport, "export", std::move(args));
 }
 
 // A finished map of 2,000 points over two 20 m tiles.

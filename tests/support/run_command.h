@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace urbanmvs::testing {
@@ -13,5 +14,17 @@ using CommandFunction = int (*)(int argc, char** argv);
 // is rethrown).
 int RunCommand(CommandFunction command, const std::string& name, std::vector<std::string> args,
                std::string* out = nullptr);
+
+// The what() of the exception of type E the command throws; "" if it throws none of that type.
+template <class E>
+std::string CommandError(CommandFunction command, const std::string& name,
+                         std::vector<std::string> args) {
+  try {
+    RunCommand(command, name, std::move(args));
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace urbanmvs::testing
