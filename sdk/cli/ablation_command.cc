@@ -10,6 +10,7 @@
 
 #include "args.h"
 #include "config_sections.h"
+#include "refiner_setup.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/timer.h"
@@ -85,7 +86,6 @@ int RunAblation(int argc, char** argv) {
   if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &base.backend)) {
     throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
   }
-  refiner_options.backend = base.backend;
   const auto range = args.GetRange("frames", {dataset.first_frame, dataset.last_frame});
   dataset.first_frame = range.first;
   dataset.last_frame = range.second;
@@ -123,11 +123,8 @@ int RunAblation(int argc, char** argv) {
     o.depth_normal_consistency = row.gc;
     o.refine = row.ref;
     mvs::PatchMatch pm(o);
-    std::unique_ptr<refine::GraphRefiner> refiner;
-    if (row.ref) {
-      refiner = std::make_unique<refine::GraphRefiner>(refiner_options);
-      pm.SetRefiner(refiner.get());
-    }
+    const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(refiner_options, o);
+    pm.SetRefiner(refiner.get());
     LogInfo(StrCat("ablation: ", row.name));
     std::vector<DepthNormalMaps> maps = pm.Run(sequence, row.kp ? seed_function : nullptr);
     std::vector<ImageF> depth;

@@ -8,6 +8,7 @@
 
 #include "args.h"
 #include "config_sections.h"
+#include "refiner_setup.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
@@ -16,7 +17,6 @@
 #include "urbanmvs/io/dataset.h"
 #include "urbanmvs/io/depth_io.h"
 #include "urbanmvs/mvs/patch_match.h"
-#include "urbanmvs/refine/graph_refiner.h"
 
 namespace fs = std::filesystem;
 
@@ -70,8 +70,7 @@ int RunDepth(int argc, char** argv) {
   }
   std::string error;
   if (!options.Check(&error)) throw UsageError("patch_match." + error);
-  refiner_options.backend = options.backend;
-  if (!refiner_options.Check(&error)) throw UsageError("refine." + error);
+  const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(refiner_options, options);
 
   const std::string path = args.Positional()[0];
   const Sequence sequence = io::ReadDataset(path, dataset);
@@ -83,11 +82,7 @@ int RunDepth(int argc, char** argv) {
                  sequence.frames[0].camera.height, " from ", path, ", backend ",
                  mvs::ToString(options.backend)));
   mvs::PatchMatch patch_match(options);
-  std::unique_ptr<refine::GraphRefiner> refiner;
-  if (options.refine) {  // the Ref stage after every level
-    refiner = std::make_unique<refine::GraphRefiner>(refiner_options);
-    patch_match.SetRefiner(refiner.get());
-  }
+  patch_match.SetRefiner(refiner.get());  // the Ref stage after every level (null: off)
   Progress progress("depth", sequence.size());
   SequenceFrameSource source(sequence);
   patch_match.Run(source, [&](int frame, DepthNormalMaps&& maps) {

@@ -10,6 +10,7 @@
 
 #include "args.h"
 #include "reconstruct_setup.h"
+#include "refiner_setup.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
@@ -79,11 +80,8 @@ int RunReconstruct(int argc, char** argv) {
 
   // --- PatchMatch + refiner + fusion -------------------------------------------------------------
   mvs::PatchMatch patch_match(s.patch_match);
-  std::unique_ptr<refine::GraphRefiner> refiner;
-  if (s.patch_match.refine) {
-    refiner = std::make_unique<refine::GraphRefiner>(s.refine);
-    patch_match.SetRefiner(refiner.get());
-  }
+  const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(s.refine, s.patch_match);
+  patch_match.SetRefiner(refiner.get());
   fusion::StreamingFusion fusion(s.fusion);
   if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());
 

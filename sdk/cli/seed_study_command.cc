@@ -11,12 +11,12 @@
 
 #include "args.h"
 #include "config_sections.h"
+#include "refiner_setup.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/io/config.h"
 #include "urbanmvs/io/dataset.h"
 #include "urbanmvs/mvs/patch_match.h"
-#include "urbanmvs/refine/graph_refiner.h"
 #include "urbanmvs/sensors/keypoint_provider.h"
 #include "urbanmvs/sensors/seed_study.h"
 
@@ -185,13 +185,9 @@ int RunSeedStudy(int argc, char** argv) {
   }
   if (std::string error; !study.Check(&error)) throw UsageError(error);
   // Every run goes through the whole schedule, Ref included when patch_match.refine is on.
-  refiner_options.backend = study.patch_match.backend;
-  if (std::string error; !refiner_options.Check(&error)) throw UsageError("refine." + error);
-  std::unique_ptr<refine::GraphRefiner> refiner;
-  if (study.patch_match.refine) {
-    refiner = std::make_unique<refine::GraphRefiner>(refiner_options);
-    study.refiner = refiner.get();
-  }
+  const std::unique_ptr<refine::GraphRefiner> refiner =
+      MakeRefiner(refiner_options, study.patch_match);
+  study.refiner = refiner.get();
 
   // Providers, with their options from the config's seeds.<name> sections.
   const std::vector<std::string> names =
