@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 
 #include "urbanmvs/calib/lidar_camera.h"
 #include "urbanmvs/core/pose.h"
+#include "urbanmvs/core/sequence.h"
 
 namespace urbanmvs::calib::testing {
 
@@ -59,6 +61,24 @@ inline Eigen::Matrix<double, 6, 1> PrintWorst(const std::vector<Eigen::Matrix<do
               worst(1) / kDegree, worst(2) / kDegree, worst(3) * 100, worst(4) * 100,
               worst(5) * 100);
   return worst;
+}
+
+// `trials` refinements of `seq` with `options`, each from `truth` perturbed by `angle` radians and
+// `distance` metres (random directions drawn from `rng`): the error of each result against
+// `truth`, each printed as a row of the per-axis table. `check`, if set, sees every result.
+inline std::vector<Eigen::Matrix<double, 6, 1>> RefineFromPerturbedStarts(
+    const Sequence& seq, const Pose& truth, double angle, double distance, int trials,
+    const LidarCameraOptions& options, std::mt19937_64* rng,
+    const std::function<void(const RefinementResult&)>& check = nullptr) {
+  std::vector<Eigen::Matrix<double, 6, 1>> errors;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Pose start = Perturb(truth, angle, distance, rng);
+    const RefinementResult r = RefineLidarCamera(seq, start, options);
+    errors.push_back(ExtrinsicDifference(r.T_camera_lidar, truth));
+    PrintTrial(trial, errors.back(), r);
+    if (check) check(r);
+  }
+  return errors;
 }
 
 }  // namespace urbanmvs::calib::testing

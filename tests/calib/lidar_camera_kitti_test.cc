@@ -68,13 +68,8 @@ TEST(LidarCameraKitti, RecoversOneDegreeFiveCentimetres) {
   const Pose truth = seq.T_camera_lidar;
   std::mt19937_64 rng(11);
   const LidarCameraOptions options = Options();
-  std::vector<Eigen::Matrix<double, 6, 1>> errors;
-  for (int trial = 0; trial < kTrials; ++trial) {
-    const Pose start = testing::Perturb(truth, 1 * kDegree, 0.05, &rng);
-    const RefinementResult r = RefineLidarCamera(seq, start, options);
-    errors.push_back(ExtrinsicDifference(r.T_camera_lidar, truth));
-    testing::PrintTrial(trial, errors.back(), r);
-  }
+  const std::vector<Eigen::Matrix<double, 6, 1>> errors =
+      testing::RefineFromPerturbedStarts(seq, truth, 1 * kDegree, 0.05, kTrials, options, &rng);
   const Eigen::Matrix<double, 6, 1> worst = testing::PrintWorst(errors);
   // The refinement converges to the same extrinsic from every start (the trials agree to 0.02
   // degree and about a centimetre in x and y), which differs from KITTI's own by the amounts

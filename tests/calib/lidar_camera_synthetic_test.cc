@@ -63,15 +63,11 @@ TEST(LidarCameraSynthetic, RecoversTwoDegreesTenCentimetres) {
   std::mt19937_64 rng(7);
   LidarCameraOptions options;
   options.image_level = 0;  // the 640 x 192 street at full resolution
-  std::vector<Eigen::Matrix<double, 6, 1>> errors;
-  for (int trial = 0; trial < kTrials; ++trial) {
-    const Pose start = testing::Perturb(truth, 2 * kDegree, 0.10, &rng);
-    const RefinementResult r = RefineLidarCamera(seq, start, options);
-    errors.push_back(ExtrinsicDifference(r.T_camera_lidar, truth));
-    testing::PrintTrial(trial, errors.back(), r);
-    EXPECT_TRUE(r.covariance_valid);
-    EXPECT_GT(r.after.correlation, r.before.correlation);
-  }
+  const std::vector<Eigen::Matrix<double, 6, 1>> errors = testing::RefineFromPerturbedStarts(
+      seq, truth, 2 * kDegree, 0.10, kTrials, options, &rng, [](const RefinementResult& r) {
+        EXPECT_TRUE(r.covariance_valid);
+        EXPECT_GT(r.after.correlation, r.before.correlation);
+      });
   const Eigen::Matrix<double, 6, 1> worst = testing::PrintWorst(errors);
   // The bounds on every axis: 0.1 degree and 1 cm.
   for (int a = 0; a < 3; ++a) EXPECT_LT(worst(a), 0.1 * kDegree) << "rotation axis " << a;
@@ -98,13 +94,8 @@ TEST(LidarCameraSynthetic, StereoPartnersAloneRecoverTheExtrinsic) {
   LidarCameraOptions options;
   options.image_level = 0;
   options.neighbor_frames = 0;
-  std::vector<Eigen::Matrix<double, 6, 1>> errors;
-  for (int trial = 0; trial < kTrials; ++trial) {
-    const Pose start = testing::Perturb(truth, 2 * kDegree, 0.10, &rng);
-    const RefinementResult r = RefineLidarCamera(seq, start, options);
-    errors.push_back(ExtrinsicDifference(r.T_camera_lidar, truth));
-    testing::PrintTrial(trial, errors.back(), r);
-  }
+  const std::vector<Eigen::Matrix<double, 6, 1>> errors =
+      testing::RefineFromPerturbedStarts(seq, truth, 2 * kDegree, 0.10, kTrials, options, &rng);
   const Eigen::Matrix<double, 6, 1> worst = testing::PrintWorst(errors);
   for (int a = 0; a < 3; ++a) EXPECT_LT(worst(a), 0.1 * kDegree) << "rotation axis " << a;
   for (int a = 3; a < 6; ++a) EXPECT_LT(worst(a), 0.01) << "translation axis " << a - 3;
