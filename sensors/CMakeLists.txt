@@ -13,6 +13,7 @@ urbanmvs_add_library(sensors
     src/random.cc
     src/registry.cc
     src/seed_provider.cc
+    src/seed_only.cc
     src/seed_quality.cc
     src/seed_study.cc
     src/stereo_depth.cc

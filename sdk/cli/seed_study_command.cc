@@ -119,18 +119,24 @@ void VisitFields(SeedsSection& o, V& v) {
 
 std::string RunTable(const std::vector<sensors::SeedStudyRun>& runs) {
   std::string table =
-      "provider            count  noise%  seeds/frame  seeded%    RMSE  AbsRel  compl  frames"
-      "   AbsRel in seeds (seeds' own) / outside\n";
-  char line[320];
+      "provider           method       count  noise%  seeds/frame  seeded%    RMSE  AbsRel  compl"
+      "  frames   AbsRel in seeds (seeds' own) / outside\n";
+  char line[360];
   for (const sensors::SeedStudyRun& r : runs) {
+    const bool split = r.method == "patchmatch" && r.provider != "none";
     std::snprintf(line, sizeof(line),
-                  "%-18s %6s %7.2f %12.0f %8.2f %7.3f %7.4f %6.3f %7d   %.4f (%.4f) / %.4f\n",
-                  r.provider.c_str(),
+                  "%-18s %-10s %7s %7.2f %12.0f %8.2f %7.3f %7.4f %6.3f %7d   ", r.provider.c_str(),
+                  r.method == "seeds_only" ? "seeds only" : "patchmatch",
                   r.requested_count < 0 ? "all" : std::to_string(r.requested_count).c_str(),
                   r.noise_percent, r.mean_samples, 100 * r.mean_seeded_fraction, r.metrics.rmse,
-                  r.metrics.abs_rel, r.metrics.completeness, r.frames, r.abs_rel_seeded,
-                  r.seed_abs_rel, r.abs_rel_unseeded);
+                  r.metrics.abs_rel, r.metrics.completeness, r.frames);
     table += line;
+    if (split) {
+      std::snprintf(line, sizeof(line), "%.4f (%.4f) / %.4f", r.abs_rel_seeded, r.seed_abs_rel,
+                    r.abs_rel_unseeded);
+      table += line;
+    }
+    table += "\n";
   }
   return table;
 }

@@ -4,12 +4,17 @@
 #include <stdexcept>
 
 #include "urbanmvs/core/log.h"
+#include "urbanmvs/sensors/seed_only.h"
 
 namespace urbanmvs::sensors {
 
 SeedProvider::SeedProvider(const SeedQualityOptions& quality) { set_quality(quality); }
 
 void SeedProvider::Prepare(const Sequence&) {}
+
+ImageF SeedProvider::SeedOnlyDepth(const SparseDepth& samples, const Frame& frame) const {
+  return InterpolateSamples(samples, frame.camera);
+}
 
 void SeedProvider::set_quality(const SeedQualityOptions& quality) {
   if (std::string error; !quality.Check(&error)) {
@@ -41,6 +46,7 @@ SeedResult SeedProvider::Compute(const Sequence& sequence, int frame) const {
   result.samples =
       quality_.IsIdentity() ? std::move(raw) : ApplySeedQuality(raw, f.camera, quality_, f.index);
   result.map = Rasterize(result.samples, f);
+  if (!result.map.empty()) result.map.fallback = SeedOnlyDepth(result.samples, f);
   return result;
 }
 

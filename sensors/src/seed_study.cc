@@ -104,9 +104,10 @@ StudyData SplitSequence(const Sequence& sequence, const SeedStudyOptions& option
   return d;
 }
 
-SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::string& name,
-                    int count, double noise, const SeedStudyOptions& options, int index,
-                    int total) {
+// The PatchMatch run with one provider setting and, when asked, the run of its seeds alone.
+std::vector<SeedStudyRun> RunOne(const StudyData& data, SeedProvider* provider,
+                                 const std::string& name, int count, double noise,
+                                 const SeedStudyOptions& options, int index, int total) {
   SeedStudyRun run;
   run.provider = name;
   run.requested_count = count;
@@ -115,8 +116,8 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
   const Sequence& seq = data.seed_sequence;
   std::mutex mutex;
   double samples = 0, seeded = 0;
-  // Per frame, until its result is scored: the seed map's depth and where it is seeded.
-  std::map<int, std::pair<ImageF, ImageU8>> seed_depth;
+  // Per frame, until its result is scored: its seeds.
+  std::map<int, SeedMap> seed_maps;
   mvs::PatchMatch::SeedFunction seed_fn;
   if (provider != nullptr) {
     seed_fn = [&](int frame, const Frame&) {
@@ -126,7 +127,7 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
       std::lock_guard<std::mutex> lock(mutex);
       samples += static_cast<double>(r.samples.size());
       seeded += r.map.empty() ? 0.0 : static_cast<double>(r.map.NumSeeded()) / pixels;
-      if (!r.map.empty()) seed_depth[frame] = {r.map.depth, r.map.valid};
+      if (!r.map.empty()) seed_maps[frame] = r.map;
       return std::move(r.map);
     };
   }
@@ -136,7 +137,7 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
   Progress progress(
       StrCat("run ", index, "/", total, " ", name, " n=", count_text, " noise ", noise, "%"),
       seq.size());
-  eval::MetricsAccumulator metrics;
+  eval::MetricsAccumulator metrics, seeds_only;
   mvs::PatchMatch pm(options.patch_match);
   if (options.refiner != nullptr) pm.SetRefiner(options.refiner);
   SequenceFrameSource source(seq);
@@ -144,31 +145,52 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
       source,
       [&](int frame, DepthNormalMaps&& maps) {
         progress.Advance();
-        const int margin = options.unscored_edge_frames;
-        if (maps.empty() || frame < margin || frame >= seq.size() - margin) return;
-        metrics.Add(seq.frames[frame].name,
-                    eval::ComputeDepthMetrics(maps.depth, data.gt[frame], options.metrics,
-                                              data.eval_mask[frame]));
-        std::pair<ImageF, ImageU8> seeds;
+        SeedMap seeds;
         {
           std::lock_guard<std::mutex> lock(mutex);
-          auto it = seed_depth.find(frame);
-          if (it == seed_depth.end()) return;
-          seeds = std::move(it->second);
-          seed_depth.erase(it);
+          auto it = seed_maps.find(frame);
+          if (it != seed_maps.end()) {
+            seeds = std::move(it->second);
+            seed_maps.erase(it);
+          }
         }
-        // The evaluation mask split by the seed map (0 = not scored).
+        const int margin = options.unscored_edge_frames;
+        if (maps.empty() || frame < margin || frame >= seq.size() - margin) return;
         const ImageU8& mask = data.eval_mask[frame];
+        const ImageF& gt = data.gt[frame];
+        metrics.Add(seq.frames[frame].name,
+                    eval::ComputeDepthMetrics(maps.depth, gt, options.metrics, mask));
+        if (options.on_frame) {
+          SeedStudyFrame f;
+          f.provider = &name;
+          f.requested_count = count;
+          f.noise_percent = noise;
+          f.frame = frame;
+          f.maps = &maps;
+          f.seeds = seeds.empty() ? nullptr : &seeds;
+          f.ground_truth = &gt;
+          f.eval_mask = &mask;
+          options.on_frame(f);
+        }
+        if (provider == nullptr) return;
+        {
+          // No seeds for this frame: the seeds alone say nothing (completeness 0 there).
+          const ImageF none(mask.width(), mask.height(), 1, 0.f);
+          seeds_only.Add(seq.frames[frame].name,
+                         eval::ComputeDepthMetrics(seeds.fallback.empty() ? none : seeds.fallback,
+                                                   gt, options.metrics, mask));
+        }
+        if (seeds.empty()) return;
+        // The evaluation mask split by the seed map (0 = not scored).
         ImageU8 inside(mask.width(), mask.height(), 1, 0), outside = inside;
         for (int y = 0; y < mask.height(); ++y) {
           for (int x = 0; x < mask.width(); ++x) {
             if (mask(x, y) == 0) continue;
-            (seeds.second(x, y) != 0 ? inside : outside)(x, y) = 255;
+            (seeds.valid(x, y) != 0 ? inside : outside)(x, y) = 255;
           }
         }
-        const ImageF& gt = data.gt[frame];
         sum_seeded += eval::ComputeDepthMetrics(maps.depth, gt, options.metrics, inside).abs_rel;
-        sum_seed += eval::ComputeDepthMetrics(seeds.first, gt, options.metrics, inside).abs_rel;
+        sum_seed += eval::ComputeDepthMetrics(seeds.depth, gt, options.metrics, inside).abs_rel;
         sum_unseeded += eval::ComputeDepthMetrics(maps.depth, gt, options.metrics, outside).abs_rel;
         ++split_frames;
       },
@@ -188,7 +210,19 @@ SeedStudyRun RunOne(const StudyData& data, SeedProvider* provider, const std::st
                  "%: ", run.mean_samples, " seeds/frame, RMSE ", run.metrics.rmse, " m, Abs Rel ",
                  run.metrics.abs_rel, ", completeness ", run.metrics.completeness, " (",
                  run.seconds, " s)"));
-  return run;
+  std::vector<SeedStudyRun> runs{run};
+  if (provider != nullptr) {
+    SeedStudyRun alone = run;
+    alone.method = "seeds_only";
+    alone.metrics = seeds_only.Mean();
+    alone.frames = seeds_only.NumScoredFrames();
+    alone.abs_rel_seeded = alone.abs_rel_unseeded = 0;
+    alone.seconds = 0;
+    LogInfo(StrCat("  the same seeds alone: RMSE ", alone.metrics.rmse, " m, Abs Rel ",
+                   alone.metrics.abs_rel, ", completeness ", alone.metrics.completeness));
+    runs.push_back(alone);
+  }
+  return runs;
 }
 
 }  // namespace
@@ -223,9 +257,11 @@ std::vector<SeedStudyRun> RunSeedStudy(const Sequence& sequence,
       static_cast<int>(providers.size() * options.noise_percent.size()) * seeded_counts;
   std::vector<SeedStudyRun> runs;
   int index = 0;
-  auto record = [&](SeedStudyRun run) {
-    if (on_run) on_run(run);
-    runs.push_back(std::move(run));
+  auto record = [&](std::vector<SeedStudyRun> done) {
+    for (SeedStudyRun& run : done) {
+      if (on_run) on_run(run);
+      runs.push_back(std::move(run));
+    }
   };
   if (baseline) record(RunOne(data, nullptr, "none", 0, 0.0, options, ++index, total));
   for (StudyProvider& p : providers) {
@@ -276,7 +312,8 @@ Sequence DownsampleSequence(const Sequence& sequence, int factor) {
 
 std::string SeedStudyCsv(const std::vector<SeedStudyRun>& runs) {
   std::string csv =
-      "provider,requested_count,noise_percent,mean_samples,mean_seeded_fraction,abs_rel,sq_rel,"
+      "provider,method,requested_count,noise_percent,mean_samples,mean_seeded_fraction,abs_rel,"
+      "sq_rel,"
       "rmse,rmse_log,"
       "delta1,delta2,delta3,completeness,num_gt,num_evaluated,frames,seconds,abs_rel_seeded,"
       "seed_abs_rel,abs_rel_unseeded\n";
@@ -285,9 +322,9 @@ std::string SeedStudyCsv(const std::vector<SeedStudyRun>& runs) {
     const eval::DepthMetrics& m = r.metrics;
     std::snprintf(
         line, sizeof(line),
-        "%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%zu,%zu,%d,%.3f,%.6g,"
+        "%s,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%zu,%zu,%d,%.3f,%.6g,"
         "%.6g,%.6g\n",
-        r.provider.c_str(), r.requested_count, r.noise_percent, r.mean_samples,
+        r.provider.c_str(), r.method.c_str(), r.requested_count, r.noise_percent, r.mean_samples,
         r.mean_seeded_fraction, m.abs_rel, m.sq_rel, m.rmse, m.rmse_log, m.delta1, m.delta2,
         m.delta3, m.completeness, m.num_gt, m.num_evaluated, r.frames, r.seconds, r.abs_rel_seeded,
         r.seed_abs_rel, r.abs_rel_unseeded);

@@ -8,6 +8,7 @@
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/options.h"
 #include "urbanmvs/sensors/densify.h"
+#include "urbanmvs/sensors/seed_only.h"
 
 namespace urbanmvs::sensors {
 
@@ -88,6 +89,17 @@ class StereoSeedProvider : public SeedProvider {
 
   SeedMap Rasterize(const SparseDepth& samples, const Frame& frame) const override {
     return DensifySamples(samples, frame.camera, options_.window);
+  }
+
+  // The matcher's depth as it is, holes filled by the nearest matched pixel.
+  ImageF SeedOnlyDepth(const SparseDepth& samples, const Frame& frame) const override {
+    ImageF depth(frame.camera.width, frame.camera.height, 1, 0.f);
+    for (const DepthSample& s : samples) {
+      const int x = static_cast<int>(std::floor(s.u + 0.5f));
+      const int y = static_cast<int>(std::floor(s.v + 0.5f));
+      if (depth.InBounds(x, y) && std::isfinite(s.depth) && s.depth > 0) depth(x, y) = s.depth;
+    }
+    return FillNearest(depth);
   }
 
  private:

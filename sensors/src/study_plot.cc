@@ -23,6 +23,7 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 struct Series {
   std::string provider;
+  std::string method;
   double noise = 0;
   int color = 0;
   int style = 0;                                               // 0 solid, 1 dashed, 2 dotted
@@ -131,13 +132,15 @@ void DrawPanel(cv::Mat& img, cv::Rect area, const std::string& title,
   for (const Series& s : series) {
     const cv::Scalar& color = kColors[s.color % 8];
     std::vector<cv::Point2d> pts;
-    if (baseline != nullptr && std::isfinite(metric(*baseline)))
-      pts.emplace_back(px(0), py(metric(*baseline)));
+    // PatchMatch's curves start at the unseeded run; the seeds alone have no count-0 point.
+    const bool from_baseline = baseline != nullptr && s.method != "seeds_only" &&
+                               std::isfinite(metric(*baseline));
+    if (from_baseline) pts.emplace_back(px(0), py(metric(*baseline)));
     for (const auto& p : s.points) {
       if (std::isfinite(metric(*p.second))) pts.emplace_back(px(p.first), py(metric(*p.second)));
     }
     for (size_t i = 1; i < pts.size(); ++i) StyledLine(img, pts[i - 1], pts[i], color, s.style);
-    for (size_t i = (baseline != nullptr ? 1 : 0); i < pts.size(); ++i) {
+    for (size_t i = from_baseline ? 1 : 0; i < pts.size(); ++i) {
       cv::circle(img, pts[i], 4, color, cv::FILLED, cv::LINE_AA);
     }
   }
@@ -160,17 +163,19 @@ ImageU8 DrawSeedStudyPlot(const std::vector<SeedStudyRun>& runs, const std::stri
       continue;
     }
     auto it = std::find_if(series.begin(), series.end(), [&](const Series& s) {
-      return s.provider == r.provider && s.noise == r.noise_percent;
+      return s.provider == r.provider && s.method == r.method && s.noise == r.noise_percent;
     });
     if (it == series.end()) {
       Series s;
       s.provider = r.provider;
+      s.method = r.method;
       s.noise = r.noise_percent;
       s.color =
           provider_color.emplace(r.provider, static_cast<int>(provider_color.size())).first->second;
-      s.style =
-          noise_style.emplace(r.noise_percent, static_cast<int>(noise_style.size())).first->second %
-          3;
+      // PatchMatch runs solid (then dotted for a second noise level), the seeds alone dashed.
+      const int noise_index =
+          noise_style.emplace(r.noise_percent, static_cast<int>(noise_style.size())).first->second;
+      s.style = r.method == "seeds_only" ? 1 : (noise_index == 0 ? 0 : 2);
       series.push_back(s);
       it = series.end() - 1;
     }
@@ -217,7 +222,9 @@ ImageU8 DrawSeedStudyPlot(const std::vector<SeedStudyRun>& runs, const std::stri
   };
   if (baseline != nullptr) legend("unseeded (random init)", kBaseline, 0, false);
   for (const Series& s : series) {
-    legend(s.provider + ", noise " + Format(s.noise) + "%", kColors[s.color % 8], s.style, true);
+    legend(s.provider + (s.method == "seeds_only" ? " alone" : "") + ", noise " + Format(s.noise) +
+               "%",
+           kColors[s.color % 8], s.style, true);
   }
   if (!caption.empty()) {
     cv::putText(img, caption, {10, height - 8}, kFont, 0.4, cv::Scalar(80, 80, 80), 1, cv::LINE_AA);

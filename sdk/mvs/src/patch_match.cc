@@ -13,6 +13,7 @@
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/timer.h"
+#include "urbanmvs/mvs/seed_fallback.h"
 #include "urbanmvs/mvs/source_views.h"
 
 namespace urbanmvs::mvs {
@@ -92,6 +93,9 @@ struct PatchMatch::Impl {
   std::vector<std::vector<PinholeCamera>> cameras;  // per frame, per level
   internal::StagePlan plan;
   std::map<int, SeedMap> seeds;            // frames loaded but not yet initialized
+  // Frames loaded but not yet downloaded whose seeds have a fallback (seed_fallback_cost > 0): the
+  // seed planes and the fallback at full resolution.
+  std::map<int, SeedMap> fallbacks;
   std::map<int, DepthNormalMaps> results;  // finished, waiting to be retired
   std::mutex state_mutex;
 
@@ -279,6 +283,17 @@ struct PatchMatch::Impl {
     if (stage_index + 1 == static_cast<int>(plan.stages.size())) {
       Timer timer;
       DepthNormalMaps maps = backend->Download(task);
+      SeedMap fallback;
+      {
+        std::lock_guard<std::mutex> lock(state_mutex);
+        const auto it = fallbacks.find(frame);
+        if (it != fallbacks.end()) {
+          fallback = std::move(it->second);
+          fallbacks.erase(it);
+        }
+      }
+      ApplySeedFallback(fallback, {options.seed_fallback_cost, options.seed_override_ratio},
+                        &maps);
       std::lock_guard<std::mutex> lock(state_mutex);
       results[frame] = std::move(maps);
       AddTime(&PatchMatchStats::output, timer.Seconds());
@@ -312,6 +327,13 @@ struct PatchMatch::Impl {
     }
     {
       std::lock_guard<std::mutex> lock(state_mutex);
+      if (options.seed_fallback_cost > 0.f && !s.fallback.empty()) {
+        SeedMap& keep = fallbacks[frame];
+        keep.depth = s.depth;
+        keep.normal = s.normal;
+        keep.valid = s.valid;
+        keep.fallback = std::move(s.fallback);
+      }
       seeds[frame] = std::move(s);
     }
     backend->AddFrame(frame, std::move(pyramid), std::move(masks));
@@ -341,6 +363,7 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
   m.info.clear();
   m.cameras.clear();
   m.seeds.clear();
+  m.fallbacks.clear();
   m.results.clear();
   const int n = frames.size();
   const int min_size = 16 << (m.options.num_scales - 1);

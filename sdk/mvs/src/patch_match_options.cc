@@ -1,5 +1,7 @@
 #include "urbanmvs/mvs/patch_match_options.h"
 
+#include <cmath>
+
 #include "urbanmvs/core/options.h"
 
 namespace urbanmvs::mvs {
@@ -62,6 +64,10 @@ bool PatchMatchOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GE(seed_normal_noise_deg, 0.f);
   URBANMVS_CHECK_OPTION_GE(seed_prior_sigma, 0.f);
   URBANMVS_CHECK_OPTION_GT(seed_prior_weight, 0.f);
+  URBANMVS_CHECK_OPTION(seed_fallback_cost >= 0.f && seed_fallback_cost <= 2.f, seed_fallback_cost,
+                        "must be in [0, 2]");
+  URBANMVS_CHECK_OPTION(std::isfinite(seed_override_ratio) && seed_override_ratio >= 0.f,
+                        seed_override_ratio, "must be finite and >= 0");
   URBANMVS_CHECK_OPTION_GE(num_threads, 0);
   URBANMVS_CHECK_OPTION_GE(gpu_streams, 1);
   return true;

@@ -35,6 +35,7 @@ struct SeedResult {
   SparseDepth samples;
   size_t num_raw_samples = 0;  // before the quality controls
   // frame.camera.width x height; empty when the provider has no seeds for the frame (random init).
+  // Its `fallback` holds SeedOnlyDepth() (what the seeds give without any image).
   SeedMap map;
 };
 
@@ -59,7 +60,14 @@ class SeedProvider {
   // The seed map of `samples` for a frame with this camera. Thread-safe.
   virtual SeedMap Rasterize(const SparseDepth& samples, const Frame& frame) const = 0;
 
-  // Samples -> drop masked pixels -> quality controls -> Rasterize. Thread-safe after Prepare().
+  // The seeds alone as a depth at every pixel of `frame`, no image used: the seed-only baseline of
+  // the seed study and PatchMatch's fallback where its own result is unreliable. The default is
+  // InterpolateSamples (linear over the samples' Delaunay triangles, nearest sample outside them);
+  // dense providers (stereo) fill their holes with the nearest valid pixel instead. Thread-safe.
+  virtual ImageF SeedOnlyDepth(const SparseDepth& samples, const Frame& frame) const;
+
+  // Samples -> drop masked pixels -> quality controls -> Rasterize, and SeedOnlyDepth as the map's
+  // fallback. Thread-safe after Prepare().
   SeedResult Compute(const Sequence& sequence, int frame) const;
 
   const SeedQualityOptions& quality() const { return quality_; }

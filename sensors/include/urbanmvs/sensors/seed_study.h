@@ -26,6 +26,19 @@
 
 namespace urbanmvs::sensors {
 
+// What a study frame hands to SeedStudyOptions::on_frame (diagnostics, e.g. a benchmark that tries
+// other treatments of the same maps). Pointers are valid during the call only.
+struct SeedStudyFrame {
+  const std::string* provider = nullptr;
+  int requested_count = 0;
+  double noise_percent = 0;
+  int frame = 0;                          // index into the sequence
+  const DepthNormalMaps* maps = nullptr;  // PatchMatch's result
+  const SeedMap* seeds = nullptr;         // the frame's seeds (planes, fallback); null unseeded
+  const ImageF* ground_truth = nullptr;
+  const ImageU8* eval_mask = nullptr;     // 0 = not scored
+};
+
 struct SeedStudyOptions {
   mvs::PatchMatchOptions patch_match;
   // The Ref stage of every run when patch_match.refine is on (not owned; null = no refinement).
@@ -43,6 +56,8 @@ struct SeedStudyOptions {
   // (they are all ahead), so short windows are best scored without their ends. 0 scores every frame
   // (BASELINES.md).
   int unscored_edge_frames = 0;
+  // Called for every scored frame of every PatchMatch run, from PatchMatch's result callback.
+  std::function<void(const SeedStudyFrame&)> on_frame;
   // The ground-truth protocol (BASELINES.md). occlusion_window 0 = ScaledOcclusionWindow(fx) of
   // each frame's camera: 7 pixels at KITTI's full resolution, 3 at half resolution (the same
   // angle).
@@ -66,9 +81,13 @@ void VisitFields(SeedStudyOptions& o, V& v) {
   v("gt_max_depth", o.ground_truth.max_depth);
 }
 
-// One PatchMatch run of the sweep.
+// One run of the sweep: PatchMatch with the seeds, or the seeds alone.
 struct SeedStudyRun {
   std::string provider;     // "none" for the unseeded baseline
+  // "patchmatch", or "seeds_only": the provider's seeds without any image
+  // (SeedProvider::SeedOnlyDepth, e.g. LiDAR interpolated over its Delaunay triangles), scored on
+  // the same pixels of the same frames as the PatchMatch run with the same seeds.
+  std::string method = "patchmatch";
   int requested_count = 0;  // -1 = all
   double noise_percent = 0;
   double mean_samples = 0;          // seeds per frame actually used (after the quality controls)
@@ -93,6 +112,7 @@ struct StudyProvider {
 };
 
 // Runs the sweep on `sequence` (frames with images, one scan per frame, the LiDAR extrinsic).
+// Every seeded run is followed by the "seeds_only" run of the same seeds.
 // `on_run`, if set, is called after each run (progress, partial CSV). Throws std::invalid_argument
 // for bad options (also when 2 * unscored_edge_frames >= the number of frames), InputError for
 // missing sensor data, UnsupportedError if the backend cannot run.
@@ -107,7 +127,7 @@ std::vector<SeedStudyRun> RunSeedStudy(
 // pyramid). Throws std::invalid_argument for another factor.
 Sequence DownsampleSequence(const Sequence& sequence, int factor);
 
-// CSV, one row per run, written atomically: provider,requested_count,noise_percent,mean_samples,
+// CSV, one row per run, written atomically: provider,method,requested_count,noise_percent,mean_samples,
 // mean_seeded_fraction,abs_rel,sq_rel,rmse,rmse_log,delta1,delta2,delta3,completeness,num_gt,num_evaluated,
 // frames,seconds,abs_rel_seeded,seed_abs_rel,abs_rel_unseeded.
 std::string SeedStudyCsv(const std::vector<SeedStudyRun>& runs);
@@ -116,7 +136,8 @@ void WriteSeedStudyCsv(const std::string& path, const std::vector<SeedStudyRun>&
 void WriteSeedStudyConfig(const std::string& path, const std::string& yaml);
 
 // The figure: RMSE (left) and Abs Rel (right) against seeds per frame (log axis, the unseeded
-// baseline at "0"), one line per provider (colour) and noise level (line style), with a legend and
+// baseline at "0"), one line per provider (colour) and noise level (line style; the seeds-only
+// runs dashed, thin, in the provider's colour), with a legend and
 // `caption` (the data source and its attribution) at the bottom. RGB, width x height pixels (at
 // least 640 x 360).
 ImageU8 DrawSeedStudyPlot(const std::vector<SeedStudyRun>& runs, const std::string& caption = "",

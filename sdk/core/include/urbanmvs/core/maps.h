@@ -31,6 +31,10 @@ struct SeedMap {
   ImageF normal;      // 3 channels, camera frame, facing the camera
   ImageF confidence;  // in [0, 1]: how much the provider trusts this pixel
   ImageU8 valid;      // 1 = seeded, 0 = not
+  // Optional (empty = none): the seeds alone as a depth at every pixel (e.g. their interpolation),
+  // 0 where they say nothing. Where PatchMatch's final result is unreliable it takes this depth
+  // (PatchMatchOptions::seed_fallback_cost).
+  ImageF fallback;
 
   bool empty() const { return depth.empty(); }
   size_t NumSeeded() const;

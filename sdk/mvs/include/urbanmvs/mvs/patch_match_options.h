@@ -83,6 +83,13 @@ struct PatchMatchOptions {
   // seeds' own error (AbsRel 0.076 vs 0.024), weight 4 at the seeds' error (0.025;
   // docs/BENCHMARKS.md). > 0.
   float seed_prior_weight = 4.f;
+  // What the result keeps of its seeds (mvs/seed_fallback.h; needs SeedMap::fallback, which the
+  // seed providers fill): at the end a pixel keeps PatchMatch's depth only where its cost is below
+  // seed_fallback_cost and, inside a seed plane, it differs from the seed by more than
+  // seed_override_ratio; elsewhere it takes the seeds' own depth. 0 = off (the seeds only guide
+  // PatchMatch). In [0, 2].
+  float seed_fallback_cost = 0.f;
+  float seed_override_ratio = 0.1f;  // fraction of the seed's depth, >= 0
 
   // --- Execution ---------------------------------------------------------------------------------
   uint64_t random_seed = 0;  // key of the counter-based random numbers: same seed, same result
@@ -131,6 +138,8 @@ void VisitFields(PatchMatchOptions& o, Visitor& v) {
   v("seed_normal_noise_deg", o.seed_normal_noise_deg);
   v("seed_prior_sigma", o.seed_prior_sigma);
   v("seed_prior_weight", o.seed_prior_weight);
+  v("seed_fallback_cost", o.seed_fallback_cost);
+  v("seed_override_ratio", o.seed_override_ratio);
   v("random_seed", o.random_seed);
   v("num_threads", o.num_threads);
   v("gpu_streams", o.gpu_streams);

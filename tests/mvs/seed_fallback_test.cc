@@ -1,0 +1,80 @@
+// mvs::ApplySeedFallback: PatchMatch keeps a pixel only with a reliable result that, inside a seed
+// plane, clearly contradicts the seed.
+#include <gtest/gtest.h>
+
+#include "urbanmvs/mvs/seed_fallback.h"
+
+namespace urbanmvs::mvs {
+namespace {
+
+struct Scene {
+  DepthNormalMaps maps = DepthNormalMaps::Allocate(4, 1);
+  SeedMap seeds = SeedMap::Allocate(4, 1);
+  Scene() {
+    seeds.fallback = ImageF(4, 1, 1, 0.f);
+    // Pixels 0, 1: inside a seed plane at 10 m (normal facing up); 2, 3: outside, fallback 20 m.
+    for (int x = 0; x < 2; ++x) {
+      seeds.depth(x, 0) = 10.f;
+      seeds.valid(x, 0) = 1;
+      seeds.normal(x, 0, 0) = 0.f;
+      seeds.normal(x, 0, 1) = -1.f;
+      seeds.normal(x, 0, 2) = 0.f;
+      seeds.fallback(x, 0) = 10.f;
+    }
+    seeds.fallback(2, 0) = seeds.fallback(3, 0) = 20.f;
+  }
+};
+
+TEST(SeedFallback, OffLeavesTheMapsAlone) {
+  Scene s;
+  for (int x = 0; x < 4; ++x) s.maps.depth(x, 0) = 3.f;
+  EXPECT_EQ(ApplySeedFallback(s.seeds, {0.f, 0.1f}, &s.maps), 0u);
+  for (int x = 0; x < 4; ++x) EXPECT_EQ(s.maps.depth(x, 0), 3.f);
+  // No fallback in the seeds: nothing to take.
+  SeedMap no_fallback = s.seeds;
+  no_fallback.fallback = ImageF();
+  EXPECT_EQ(ApplySeedFallback(no_fallback, {0.5f, 0.1f}, &s.maps), 0u);
+}
+
+TEST(SeedFallback, ReliableResultsThatContradictTheSeedSurviveTheRestTakesTheSeeds) {
+  Scene s;
+  // 0: reliable, 5 m (a pole in front of the seed plane) -> kept.
+  // 1: reliable, 10.5 m (within 10 % of the seed) -> the seed plane.
+  // 2: reliable, 7 m outside the planes -> kept.  3: unreliable outside -> the fallback.
+  const float depth[4] = {5.f, 10.5f, 7.f, 7.f};
+  const float cost[4] = {0.1f, 0.1f, 0.1f, 0.9f};
+  for (int x = 0; x < 4; ++x) {
+    s.maps.depth(x, 0) = depth[x];
+    s.maps.cost(x, 0) = cost[x];
+  }
+  EXPECT_EQ(ApplySeedFallback(s.seeds, {0.5f, 0.1f}, &s.maps), 2u);
+  EXPECT_EQ(s.maps.depth(0, 0), 5.f);
+  EXPECT_EQ(s.maps.depth(1, 0), 10.f);
+  EXPECT_EQ(s.maps.normal(1, 0, 1), -1.f);  // the seed's normal with its depth
+  EXPECT_EQ(s.maps.depth(2, 0), 7.f);
+  EXPECT_EQ(s.maps.depth(3, 0), 20.f);
+  // An unreliable result never overrules a seed plane, however far it is.
+  Scene t;
+  t.maps.depth(0, 0) = 50.f;
+  t.maps.cost(0, 0) = 0.9f;
+  ApplySeedFallback(t.seeds, {0.5f, 0.1f}, &t.maps);
+  EXPECT_EQ(t.maps.depth(0, 0), 10.f);
+}
+
+TEST(SeedFallback, MaskedPixelsAndPixelsWithoutSeedInformationKeepTheirResult) {
+  Scene s;
+  s.maps.depth(0, 0) = 0.f;  // masked
+  s.maps.cost(0, 0) = 2.f;
+  s.seeds.fallback(3, 0) = 0.f;  // the seeds say nothing there
+  s.maps.depth(3, 0) = 7.f;
+  s.maps.cost(3, 0) = 2.f;
+  ApplySeedFallback(s.seeds, {0.5f, 0.1f}, &s.maps);
+  EXPECT_EQ(s.maps.depth(0, 0), 0.f);
+  EXPECT_EQ(s.maps.depth(3, 0), 7.f);
+  // Maps of another size are left alone.
+  DepthNormalMaps other = DepthNormalMaps::Allocate(5, 1);
+  EXPECT_EQ(ApplySeedFallback(s.seeds, {0.5f, 0.1f}, &other), 0u);
+}
+
+}  // namespace
+}  // namespace urbanmvs::mvs
