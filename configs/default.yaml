@@ -62,10 +62,12 @@ patch_match:
                                 # 0 = seeds only initialize the coarsest level (the paper)
   seed_prior_weight: 4.0         # weight of the seed prior against the photometric cost (planar prior: 1)
   # What the result keeps of its seeds: at the end a pixel keeps PatchMatch's depth only where its cost is
-  # below seed_fallback_cost and, inside a seed plane, it differs from the seed by more than
-  # seed_override_ratio of the seed's depth; elsewhere it takes the seeds' own depth (their Delaunay
-  # interpolation; stereo: its depth, holes filled). 0 = off.
+  # below seed_fallback_cost, at least seed_fallback_views source views agree with it (fusion's check) and,
+  # inside a seed plane, it differs from the seed by more than seed_override_ratio of the seed's depth;
+  # elsewhere it takes the seeds' own depth (their Delaunay interpolation; stereo: its depth, holes
+  # filled). seed_fallback_cost 0 = off.
   seed_fallback_cost: 0.0
+  seed_fallback_views: 1
   seed_override_ratio: 0.1
   # Execution.
   random_seed: 0                # counter-based random numbers: same seed, same result

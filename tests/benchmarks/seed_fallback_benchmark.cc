@@ -132,8 +132,9 @@ int Run(int argc, char** argv) {
   variants.push_back(alone);
   const float inf = std::numeric_limits<float>::infinity();
   for (int k : {0, 1, 2}) {
-    for (float c : {0.1f, 0.2f, 0.3f, 0.4f, 0.6f, 0.8f, 2.0f}) {
-      for (float r : {0.f, 0.05f, 0.1f, 0.2f, inf}) {
+    // (cost < 2 accepts every pixel that some view sees: then the multi-view check decides.)
+    for (float c : {0.2f, 0.4f, 0.6f, 2.0f}) {
+      for (float r : {0.f, 0.1f, inf}) {
         if (c >= 2.f && k == 0 && r == 0.f) continue;  // = PatchMatch as it is
         char name[96];
         std::snprintf(name, sizeof(name), "cost<%.1f override>%s mv>=%d", c,
@@ -164,13 +165,8 @@ int Run(int argc, char** argv) {
         depth = &k.seeds.fallback;
       } else if (v.max_cost > 0.f) {
         m = k.maps;
-        if (v.min_consistent > 0) {
-          const ImageU8& n = consistent[i];
-          for (int y = 0; y < m.height(); ++y)
-            for (int x = 0; x < m.width(); ++x)
-              if (n(x, y) < v.min_consistent) m.cost(x, y) = 2.f;
-        }
-        mvs::ApplySeedFallback(k.seeds, {v.max_cost, v.override_ratio}, &m);
+        mvs::ApplySeedFallback(k.seeds, {v.max_cost, v.min_consistent, v.override_ratio}, &m,
+                               &consistent[i]);
         depth = &m.depth;
       }
       if (depth->empty()) continue;

@@ -67,8 +67,9 @@ TEST(SeedStudyCommand, WritesCsvPlotAndConfig) {
                       &printed),
             0);
   std::cout << printed;
-  EXPECT_EQ(CountLines(out + "/seed_study.csv"),
-            1 + 1 + 2 * 2);  // header, unseeded, lidar and keypoints x 2
+  // Header, unseeded, lidar and keypoints x 2 counts, each with its seeds alone.
+  EXPECT_EQ(CountLines(out + "/seed_study.csv"), 1 + 1 + 2 * 2 * 2);
+  EXPECT_NE(printed.find("seeds only"), std::string::npos);
   EXPECT_NE(printed.find("provider"), std::string::npos);
   EXPECT_NE(printed.find("lidar"), std::string::npos);
   EXPECT_NE(printed.find("keypoints"), std::string::npos);  // DATASET/colmap_sparse by default
@@ -88,7 +89,7 @@ TEST(SeedStudyCommand, DownscaleAndTrackedKeypoints) {
                        "0,10", "--out", out, "--quiet"},
                       &printed),
             0);
-  EXPECT_EQ(CountLines(out + "/seed_study.csv"), 1 + 1 + 2 * 2);
+  EXPECT_EQ(CountLines(out + "/seed_study.csv"), 1 + 1 + 2 * 2 * 2);
   EXPECT_NE(printed.find("tracked_keypoints"), std::string::npos);
   EXPECT_NE(printed.find("stereo"), std::string::npos);
 }

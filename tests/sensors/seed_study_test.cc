@@ -64,41 +64,53 @@ const std::vector<SeedStudyRun>& TinyRuns() {
 
 TEST(SeedStudy, SweepsCountsAndNoisePerProviderAfterOneBaseline) {
   const std::vector<SeedStudyRun>& runs = TinyRuns();
-  ASSERT_EQ(runs.size(), 9u);  // 1 unseeded + 2 providers x 2 noise levels x 2 counts
+  // 1 unseeded + 2 providers x 2 noise levels x 2 counts, each PatchMatch run followed by its seeds
+  // alone.
+  ASSERT_EQ(runs.size(), 17u);
   EXPECT_EQ(runs[0].provider, "none");
+  EXPECT_EQ(runs[0].method, "patchmatch");
   EXPECT_EQ(runs[0].mean_samples, 0);
   const char* providers[] = {"lidar",     "lidar",     "lidar",     "lidar",
                              "keypoints", "keypoints", "keypoints", "keypoints"};
   const int counts[] = {50, -1, 50, -1, 50, -1, 50, -1};
   const double noise[] = {0, 0, 20, 20, 0, 0, 20, 20};
   for (int i = 0; i < 8; ++i) {
-    const SeedStudyRun& r = runs[i + 1];
-    EXPECT_EQ(r.provider, providers[i]);
-    EXPECT_EQ(r.requested_count, counts[i]);
-    EXPECT_EQ(r.noise_percent, noise[i]);
-    EXPECT_EQ(r.frames, 4);
-    if (counts[i] == 50) {
-      EXPECT_EQ(r.mean_samples, 50);
+    for (int alone = 0; alone < 2; ++alone) {
+      const SeedStudyRun& r = runs[1 + 2 * i + alone];
+      EXPECT_EQ(r.method, alone ? "seeds_only" : "patchmatch");
+      EXPECT_EQ(r.provider, providers[i]);
+      EXPECT_EQ(r.requested_count, counts[i]);
+      EXPECT_EQ(r.noise_percent, noise[i]);
+      EXPECT_EQ(r.frames, 4);
+      if (counts[i] == 50) {
+        EXPECT_EQ(r.mean_samples, 50);
+      }
+      // Every run, the seeds alone too, is scored on the same held-out pixels; the seeds alone
+      // cover every pixel (the nearest seed outside their triangles).
+      EXPECT_EQ(r.metrics.num_gt, runs[0].metrics.num_gt);
+      EXPECT_EQ(r.metrics.completeness, 1.0);
     }
-    // Every run is scored on the same held-out pixels.
-    EXPECT_EQ(r.metrics.num_gt, runs[0].metrics.num_gt);
-    EXPECT_EQ(r.metrics.completeness, 1.0);
   }
   // All LiDAR seeds: the seed half of ~6000 visible points per frame.
-  EXPECT_GT(runs[2].mean_samples, 2000);
-  EXPECT_GT(runs[2].mean_seeded_fraction, 0.4);
+  EXPECT_GT(runs[3].mean_samples, 2000);
+  EXPECT_GT(runs[3].mean_seeded_fraction, 0.4);
   for (const SeedStudyRun& r : runs) {
-    std::printf("%-10s n=%5d noise %2.0f%%: %7.1f seeds/frame, RMSE %.3f, Abs Rel %.4f\n",
-                r.provider.c_str(), r.requested_count, r.noise_percent, r.mean_samples,
-                r.metrics.rmse, r.metrics.abs_rel);
+    std::printf("%-10s %-10s n=%5d noise %2.0f%%: %7.1f seeds/frame, RMSE %.3f, Abs Rel %.4f\n",
+                r.provider.c_str(), r.method.c_str(), r.requested_count, r.noise_percent,
+                r.mean_samples, r.metrics.rmse, r.metrics.abs_rel);
   }
   // Seeds help, more seeds help more, clean seeds help more than noisy ones.
-  const SeedStudyRun &none = runs[0], &lidar50 = runs[1], &lidar_all = runs[2],
-                     &lidar_all_noisy = runs[4];
+  const SeedStudyRun &none = runs[0], &lidar50 = runs[1], &lidar_all = runs[3],
+                     &lidar_all_noisy = runs[7];
   EXPECT_LT(lidar_all.metrics.abs_rel, 0.8 * none.metrics.abs_rel);
   EXPECT_LT(lidar_all.metrics.abs_rel, lidar50.metrics.abs_rel);
   EXPECT_LT(lidar_all.metrics.abs_rel, lidar_all_noisy.metrics.abs_rel);
-  EXPECT_LT(runs[6].metrics.abs_rel, none.metrics.abs_rel);  // all keypoints
+  EXPECT_LT(runs[11].metrics.abs_rel, none.metrics.abs_rel);  // all keypoints
+  // The seeds alone: more seeds, a better interpolation; noise makes it worse.
+  const SeedStudyRun &alone50 = runs[2], &alone_all = runs[4], &alone_noisy = runs[8];
+  EXPECT_LT(alone_all.metrics.abs_rel, alone50.metrics.abs_rel);
+  EXPECT_LT(alone_all.metrics.abs_rel, alone_noisy.metrics.abs_rel);
+  EXPECT_EQ(alone_all.mean_samples, lidar_all.mean_samples);
 }
 
 TEST(SeedStudy, TheEvaluationSetHoldsNoSeedPixel) {
@@ -128,8 +140,8 @@ TEST(SeedStudy, CsvHasOneRowPerRun) {
   std::string header, line;
   std::getline(in, header);
   EXPECT_EQ(header,
-            "provider,requested_count,noise_percent,mean_samples,mean_seeded_fraction,abs_rel,sq_"
-            "rel,rmse,rmse_log,"
+            "provider,method,requested_count,noise_percent,mean_samples,mean_seeded_fraction,"
+            "abs_rel,sq_rel,rmse,rmse_log,"
             "delta1,delta2,delta3,completeness,num_gt,num_evaluated,frames,seconds,abs_rel_seeded,"
             "seed_abs_rel,abs_rel_unseeded");
   int rows = 0;
@@ -138,13 +150,14 @@ TEST(SeedStudy, CsvHasOneRowPerRun) {
     std::stringstream s(line);
     std::string f;
     while (std::getline(s, f, ',')) fields.push_back(f);
-    ASSERT_EQ(fields.size(), 20u) << line;
+    ASSERT_EQ(fields.size(), 21u) << line;
     EXPECT_EQ(fields[0], runs[rows].provider);
-    EXPECT_EQ(std::stoi(fields[1]), runs[rows].requested_count);
-    EXPECT_NEAR(std::stod(fields[7]), runs[rows].metrics.rmse, 1e-5 * runs[rows].metrics.rmse);
+    EXPECT_EQ(fields[1], runs[rows].method);
+    EXPECT_EQ(std::stoi(fields[2]), runs[rows].requested_count);
+    EXPECT_NEAR(std::stod(fields[8]), runs[rows].metrics.rmse, 1e-5 * runs[rows].metrics.rmse);
     ++rows;
   }
-  EXPECT_EQ(rows, 9);
+  EXPECT_EQ(rows, 17);
   EXPECT_THROW(WriteSeedStudyCsv(dir + "/missing/s.csv", runs), InputError);
 }
 

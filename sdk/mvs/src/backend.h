@@ -69,6 +69,10 @@ class Backend {
   virtual void Publish(const LevelTask& task, int stage) = 0;
   virtual void Unpublish(int frame, int stage) = 0;
 
+  // Per pixel, impl::ConsistentViews of the current depth against the sources' depth published at
+  // `source_stage` (fusion's check; the seed fallback's evidence).
+  virtual ImageU8 ConsistentViews(const LevelTask& task, int source_stage, float max_reprojection,
+                                  float max_relative_depth) = 0;
   virtual DepthNormalMaps Download(const LevelTask& task) = 0;
   // Replaces the hypotheses (e.g. refined ones) and re-evaluates their costs.
   virtual void Upload(const LevelTask& task, const DepthNormalMaps& maps) = 0;

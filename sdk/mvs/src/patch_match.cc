@@ -23,6 +23,9 @@ using internal::LevelTask;
 using internal::Stage;
 
 constexpr float kDegToRad = 3.14159265358979f / 180.f;
+// The seed fallback's multi-view check: fusion's and BASELINES.md's mv-filter thresholds.
+constexpr float kFallbackReprojection = 2.f;   // pixels
+constexpr float kFallbackRelativeDepth = 0.01f;
 
 ImageU8 BinaryMask(const ImageU8& mask) {
   ImageU8 out(mask.width(), mask.height(), 1);
@@ -292,8 +295,18 @@ struct PatchMatch::Impl {
           fallbacks.erase(it);
         }
       }
-      ApplySeedFallback(fallback, {options.seed_fallback_cost, options.seed_override_ratio},
-                        &maps);
+      if (!fallback.empty()) {
+        // Fusion's check against the sources' depth of the last geometric pass.
+        ImageU8 views;
+        if (stage.kind == Stage::kGeometric && options.seed_fallback_views > 0) {
+          views = backend->ConsistentViews(task, stage_index - 1, kFallbackReprojection,
+                                           kFallbackRelativeDepth);
+        }
+        ApplySeedFallback(fallback,
+                          {options.seed_fallback_cost, options.seed_fallback_views,
+                           options.seed_override_ratio},
+                          &maps, views.empty() ? nullptr : &views);
+      }
       std::lock_guard<std::mutex> lock(state_mutex);
       results[frame] = std::move(maps);
       AddTime(&PatchMatchStats::output, timer.Seconds());

@@ -66,6 +66,8 @@ bool PatchMatchOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GT(seed_prior_weight, 0.f);
   URBANMVS_CHECK_OPTION(seed_fallback_cost >= 0.f && seed_fallback_cost <= 2.f, seed_fallback_cost,
                         "must be in [0, 2]");
+  URBANMVS_CHECK_OPTION(seed_fallback_views >= 0 && seed_fallback_views <= num_sources,
+                        seed_fallback_views, "must be in [0, num_sources]");
   URBANMVS_CHECK_OPTION(std::isfinite(seed_override_ratio) && seed_override_ratio >= 0.f,
                         seed_override_ratio, "must be finite and >= 0");
   URBANMVS_CHECK_OPTION_GE(num_threads, 0);

@@ -5,16 +5,21 @@
 namespace urbanmvs::mvs {
 
 size_t ApplySeedFallback(const SeedMap& seeds, const SeedFallbackParams& params,
-                         DepthNormalMaps* maps) {
+                         DepthNormalMaps* maps, const ImageU8* consistent_views) {
   if (!(params.max_cost > 0.f) || seeds.empty() || seeds.fallback.empty() || maps->empty())
     return 0;
   if (!seeds.fallback.SameShape(maps->width(), maps->height())) return 0;
+  if (consistent_views != nullptr && !consistent_views->SameShape(maps->width(), maps->height()))
+    consistent_views = nullptr;
   size_t taken = 0;
   for (int y = 0; y < maps->height(); ++y) {
     for (int x = 0; x < maps->width(); ++x) {
       const float d = maps->depth(x, y);
       if (!(d > 0.f)) continue;  // masked
-      const bool reliable = maps->cost(x, y) < params.max_cost;
+      const int views =
+          consistent_views != nullptr ? (*consistent_views)(x, y) : params.min_consistent_views;
+      const bool reliable =
+          maps->cost(x, y) < params.max_cost && views >= params.min_consistent_views;
       const bool in_plane = seeds.valid(x, y) != 0 && seeds.depth(x, y) > 0.f;
       if (in_plane) {
         const float s = seeds.depth(x, y);

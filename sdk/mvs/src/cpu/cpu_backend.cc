@@ -174,6 +174,22 @@ class CpuBackend final : public Backend {
     if (it != frames_.end()) it->second.published.erase(stage);
   }
 
+  ImageU8 ConsistentViews(const LevelTask& task, int source_stage, float max_reprojection,
+                          float max_relative_depth) override {
+    CpuLevel& level = Level(task);
+    const impl::FrameView view = View(task, level, source_stage);
+    ImageU8 out(task.K.width, task.K.height, 1, 0);
+    ParallelFor(
+        0, task.K.height,
+        [&](int y) {
+          for (int x = 0; x < task.K.width; ++x) {
+            out(x, y) = static_cast<uint8_t>(
+                impl::ConsistentViews(view, x, y, max_reprojection, max_relative_depth));
+          }
+        },
+        num_threads_);
+    return out;
+  }
   DepthNormalMaps Download(const LevelTask& task) override {
     CpuLevel& level = Level(task);
     const ImageU8* mask = Mask(task.frame, task.level);

@@ -225,6 +225,19 @@ class CudaBackend final : public Backend {
     if (it != frames_.end()) it->second.published.erase(stage);
   }
 
+  ImageU8 ConsistentViews(const LevelTask& task, int source_stage, float max_reprojection,
+                          float max_relative_depth) override {
+    cudaStream_t stream = Stream(task);
+    CudaLevel& level = Level(task);
+    const impl::FrameView view = View(task, level, source_stage);
+    const size_t n = NumPixels(task);
+    DeviceBuffer<uint8_t> counts(n, stream);
+    kernels_.consistent_views(view, max_reprojection, max_relative_depth, counts.data(), stream);
+    ImageU8 out(task.K.width, task.K.height, 1, 0);
+    counts.Download(out.data(), n, stream);
+    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    return out;
+  }
   DepthNormalMaps Download(const LevelTask& task) override {
     cudaStream_t stream = Stream(task);
     CudaLevel& level = Level(task);

@@ -85,6 +85,15 @@ __global__ void AdoptPriorKernel(impl::FrameView f, const impl::Plane* priors, f
   adopted[y * f.K0.width + x] = impl::AdoptPrior(f, priors, x, y, threshold);
 }
 
+__global__ void ConsistentViewsKernel(impl::FrameView f, float max_reprojection,
+                                      float max_relative_depth, uint8_t* out) {
+  const int x = blockIdx.x * blockDim.x + threadIdx.x;
+  const int y = blockIdx.y * blockDim.y + threadIdx.y;
+  if (x >= f.K0.width || y >= f.K0.height) return;
+  out[y * f.K0.width + x] =
+      static_cast<uint8_t>(impl::ConsistentViews(f, x, y, max_reprojection, max_relative_depth));
+}
+
 __global__ void DepthOfPlanesKernel(const impl::Plane* planes, float* depth, int n) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) depth[i] = planes[i].depth;
@@ -160,11 +169,19 @@ void DepthOfPlanes(const impl::Plane* planes, float* depth, int n, cudaStream_t 
   UMVS_CUDA_CHECK_LAUNCH();
 }
 
+void ConsistentViews(const impl::FrameView& f, float max_reprojection, float max_relative_depth,
+                     uint8_t* out, cudaStream_t stream) {
+  ConsistentViewsKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0,
+                          stream>>>(f, max_reprojection, max_relative_depth, out);
+  UMVS_CUDA_CHECK_LAUNCH();
+}
+
 }  // namespace
 
 const KernelSet& UMVS_KERNEL_SET_NAME() {
-  static const KernelSet set = {Configure,      Initialize,    InitializeCost, Upsample,     Update,
-                                RestoreDetails, SupportPoints, AdoptPriors,    DepthOfPlanes};
+  static const KernelSet set = {Configure,      Initialize,    InitializeCost, Upsample,
+                                Update,         RestoreDetails, SupportPoints, AdoptPriors,
+                                DepthOfPlanes,  ConsistentViews};
   return set;
 }
 

@@ -28,6 +28,9 @@ struct KernelSet {
   void (*adopt_priors)(const impl::FrameView& f, const impl::Plane* priors, float threshold,
                        uint8_t* adopted, cudaStream_t stream);
   void (*depth_of_planes)(const impl::Plane* planes, float* depth, int n, cudaStream_t stream);
+  // impl::ConsistentViews of every pixel into out (one byte per pixel).
+  void (*consistent_views)(const impl::FrameView& f, float max_reprojection,
+                           float max_relative_depth, uint8_t* out, cudaStream_t stream);
 };
 
 // Texture-unit interpolation, fused multiply-adds and the hardware's fast exp/log: the production

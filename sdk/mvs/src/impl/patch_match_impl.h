@@ -292,6 +292,25 @@ UMVS_HD float ReprojectionTerm(const FrameView& f, const SourceView& s, int x, i
   return e < 0.f ? tau : fminf(e, tau);
 }
 
+// Fusion's multi-view check of the pixel's current depth (BASELINES.md's mv-filter): the number of
+// source views whose published depth maps the pixel back within max_reprojection pixels at a depth
+// within max_relative_depth of its own. 0 where the pixel has no depth.
+UMVS_HD int ConsistentViews(const FrameView& f, int x, int y, float max_reprojection,
+                            float max_relative_depth) {
+  const float d = f.planes[y * f.K0.width + x].depth;
+  if (!(d > 0.f)) return 0;
+  int n = 0;
+  for (int i = 0; i < f.num_sources; ++i) {
+    const SourceView& s = f.src[i];
+    if (s.depth == nullptr) continue;
+    float back = 0.f;
+    const float e = hd::ReprojectionError(f.K0, s.K, s.T_src_ref, s.depth, static_cast<float>(x),
+                                          static_cast<float>(y), d, &back);
+    if (e >= 0.f && e < max_reprojection && fabsf(back - d) < max_relative_depth * d) ++n;
+  }
+  return n;
+}
+
 // L_cons: mean distance (relative to the pixel's depth) of the neighbours' current 3D points to the
 // hypothesis' tangent plane, weighted by intensity similarity exp(-|I(q) - I(p)|) on [0, 1]
 // intensities. The window is 5x5; only neighbours of the other checkerboard colour are read (they
