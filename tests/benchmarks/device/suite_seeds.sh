@@ -16,3 +16,4 @@ for V in 1 2; do
     run study_${S}_views${V} 300 $U seed-study .devdata/$D --config "$OUT/fb_views$V.yaml" --backend cuda --providers lidar --counts 0,300,1000,all --seed-fraction 0.05 --out "$OUT/json/study_${S}_v$V" --quiet
   done
 done
+run mvs_cuda_test 120 $B mvs_cuda_test
