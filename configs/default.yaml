@@ -61,14 +61,12 @@ patch_match:
   seed_prior_sigma: 0.05        # seeded pixels keep a soft prior (relative depth width) at every level;
                                 # 0 = seeds only initialize the coarsest level (the paper)
   seed_prior_weight: 4.0         # weight of the seed prior against the photometric cost (planar prior: 1)
-  # What the result keeps of its seeds: at the end a pixel keeps PatchMatch's depth only where its cost is
-  # below seed_fallback_cost, at least seed_fallback_views source views agree with it (fusion's check) and,
-  # inside a seed plane, it differs from the seed by more than seed_override_ratio of the seed's depth;
-  # elsewhere it takes the seeds' own depth (their Delaunay interpolation; stereo: its depth, holes
-  # filled). seed_fallback_cost 0 = off.
-  seed_fallback_cost: 0.0
-  seed_fallback_views: 1
-  seed_override_ratio: 0.1
+  # What the result keeps of its seeds: at the end the seed planes stay, and between them a pixel keeps
+  # PatchMatch's depth only where its cost is below seed_fallback_cost and at least seed_fallback_views
+  # source views agree with it (fusion's check); elsewhere it takes the seeds' own depth (their Delaunay
+  # interpolation; stereo: its depth, holes filled). seed_fallback_cost 0 = off (the paper).
+  seed_fallback_cost: 0.2
+  seed_fallback_views: 2
   # Execution.
   random_seed: 0                # counter-based random numbers: same seed, same result
   num_threads: 0                # CPU threads; 0 = all cores

@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -36,7 +35,6 @@ namespace {
 struct Variant {
   std::string name;
   float max_cost = 0;       // 0 = PatchMatch as it is
-  float override_ratio = 0;
   int min_consistent = 0;   // multi-view consistent sources PatchMatch's depth needs to count
   bool seeds_only = false;
   eval::MetricsAccumulator all;
@@ -130,22 +128,16 @@ int Run(int argc, char** argv) {
   alone.name = "seeds alone";
   alone.seeds_only = true;
   variants.push_back(alone);
-  const float inf = std::numeric_limits<float>::infinity();
-  for (int k : {0, 1, 2}) {
+  for (int k : {0, 1, 2, 3}) {
     // (cost < 2 accepts every pixel that some view sees: then the multi-view check decides.)
-    for (float c : {0.2f, 0.4f, 0.6f, 2.0f}) {
-      for (float r : {0.f, 0.1f, inf}) {
-        if (c >= 2.f && k == 0 && r == 0.f) continue;  // = PatchMatch as it is
-        char name[96];
-        std::snprintf(name, sizeof(name), "cost<%.1f override>%s mv>=%d", c,
-                      r == inf ? "never" : std::to_string(r).substr(0, 4).c_str(), k);
-        Variant v;
-        v.name = name;
-        v.max_cost = c;
-        v.override_ratio = r;
-        v.min_consistent = k;
-        variants.push_back(v);
-      }
+    for (float c : {0.1f, 0.2f, 0.3f, 0.4f, 0.6f, 2.0f}) {
+      char name[96];
+      std::snprintf(name, sizeof(name), "seed planes, else cost<%.1f mv>=%d", c, k);
+      Variant v;
+      v.name = name;
+      v.max_cost = c;
+      v.min_consistent = k;
+      variants.push_back(v);
     }
   }
   const eval::EvalOptions metrics;
@@ -165,8 +157,7 @@ int Run(int argc, char** argv) {
         depth = &k.seeds.fallback;
       } else if (v.max_cost > 0.f) {
         m = k.maps;
-        mvs::ApplySeedFallback(k.seeds, {v.max_cost, v.min_consistent, v.override_ratio}, &m,
-                               &consistent[i]);
+        mvs::ApplySeedFallback(k.seeds, {v.max_cost, v.min_consistent}, &m, &consistent[i]);
         depth = &m.depth;
       }
       if (depth->empty()) continue;

@@ -1,5 +1,5 @@
-// mvs::ApplySeedFallback: PatchMatch keeps a pixel only with a reliable result that, inside a seed
-// plane, clearly contradicts the seed.
+// mvs::ApplySeedFallback: the seed planes stay; between them PatchMatch keeps a pixel only with a
+// reliable result (low cost, enough agreeing source views), else the seeds' interpolation.
 #include <gtest/gtest.h>
 
 #include "urbanmvs/mvs/seed_fallback.h"
@@ -28,37 +28,30 @@ struct Scene {
 TEST(SeedFallback, OffLeavesTheMapsAlone) {
   Scene s;
   for (int x = 0; x < 4; ++x) s.maps.depth(x, 0) = 3.f;
-  EXPECT_EQ(ApplySeedFallback(s.seeds, {0.f, 0, 0.1f}, &s.maps), 0u);
+  EXPECT_EQ(ApplySeedFallback(s.seeds, {0.f, 0}, &s.maps), 0u);
   for (int x = 0; x < 4; ++x) EXPECT_EQ(s.maps.depth(x, 0), 3.f);
   // No fallback in the seeds: nothing to take.
   SeedMap no_fallback = s.seeds;
   no_fallback.fallback = ImageF();
-  EXPECT_EQ(ApplySeedFallback(no_fallback, {0.5f, 0, 0.1f}, &s.maps), 0u);
+  EXPECT_EQ(ApplySeedFallback(no_fallback, {0.5f, 0}, &s.maps), 0u);
 }
 
-TEST(SeedFallback, ReliableResultsThatContradictTheSeedSurviveTheRestTakesTheSeeds) {
+TEST(SeedFallback, SeedPlanesStayReliableResultsFillTheGapsTheRestTakesTheInterpolation) {
   Scene s;
-  // 0: reliable, 5 m (a pole in front of the seed plane) -> kept.
-  // 1: reliable, 10.5 m (within 10 % of the seed) -> the seed plane.
-  // 2: reliable, 7 m outside the planes -> kept.  3: unreliable outside -> the fallback.
-  const float depth[4] = {5.f, 10.5f, 7.f, 7.f};
-  const float cost[4] = {0.1f, 0.1f, 0.1f, 0.9f};
+  // 0: reliable, 5 m inside the plane -> the plane (10 m, its normal). 1: unreliable -> the plane.
+  // 2: reliable, 7 m outside the planes -> kept.  3: unreliable outside -> the fallback (20 m).
+  const float depth[4] = {5.f, 50.f, 7.f, 7.f};
+  const float cost[4] = {0.1f, 0.9f, 0.1f, 0.9f};
   for (int x = 0; x < 4; ++x) {
     s.maps.depth(x, 0) = depth[x];
     s.maps.cost(x, 0) = cost[x];
   }
-  EXPECT_EQ(ApplySeedFallback(s.seeds, {0.5f, 0, 0.1f}, &s.maps), 2u);
-  EXPECT_EQ(s.maps.depth(0, 0), 5.f);
+  EXPECT_EQ(ApplySeedFallback(s.seeds, {0.5f, 0}, &s.maps), 3u);
+  EXPECT_EQ(s.maps.depth(0, 0), 10.f);
+  EXPECT_EQ(s.maps.normal(0, 0, 1), -1.f);
   EXPECT_EQ(s.maps.depth(1, 0), 10.f);
-  EXPECT_EQ(s.maps.normal(1, 0, 1), -1.f);  // the seed's normal with its depth
   EXPECT_EQ(s.maps.depth(2, 0), 7.f);
   EXPECT_EQ(s.maps.depth(3, 0), 20.f);
-  // An unreliable result never overrules a seed plane, however far it is.
-  Scene t;
-  t.maps.depth(0, 0) = 50.f;
-  t.maps.cost(0, 0) = 0.9f;
-  ApplySeedFallback(t.seeds, {0.5f, 0, 0.1f}, &t.maps);
-  EXPECT_EQ(t.maps.depth(0, 0), 10.f);
 }
 
 TEST(SeedFallback, MaskedPixelsAndPixelsWithoutSeedInformationKeepTheirResult) {
@@ -68,34 +61,31 @@ TEST(SeedFallback, MaskedPixelsAndPixelsWithoutSeedInformationKeepTheirResult) {
   s.seeds.fallback(3, 0) = 0.f;  // the seeds say nothing there
   s.maps.depth(3, 0) = 7.f;
   s.maps.cost(3, 0) = 2.f;
-  ApplySeedFallback(s.seeds, {0.5f, 0, 0.1f}, &s.maps);
+  ApplySeedFallback(s.seeds, {0.5f, 0}, &s.maps);
   EXPECT_EQ(s.maps.depth(0, 0), 0.f);
   EXPECT_EQ(s.maps.depth(3, 0), 7.f);
   // Maps of another size are left alone.
   DepthNormalMaps other = DepthNormalMaps::Allocate(5, 1);
-  EXPECT_EQ(ApplySeedFallback(s.seeds, {0.5f, 0, 0.1f}, &other), 0u);
+  EXPECT_EQ(ApplySeedFallback(s.seeds, {0.5f, 0}, &other), 0u);
 }
 
 TEST(SeedFallback, AResultNeedsTheAgreementOfEnoughSourceViews) {
   Scene s;
-  for (int x = 0; x < 4; ++x) {
-    s.maps.depth(x, 0) = 5.f;  // contradicts the seeds everywhere
+  for (int x = 2; x < 4; ++x) {
+    s.maps.depth(x, 0) = 5.f;
     s.maps.cost(x, 0) = 0.1f;
   }
   ImageU8 views(4, 1, 1, 0);
-  views(0, 0) = 2;  // seen at the same place by two sources
   views(2, 0) = 1;
-  views(3, 0) = 2;
-  EXPECT_EQ(ApplySeedFallback(s.seeds, {2.f, 2, 0.1f}, &s.maps, &views), 2u);
-  EXPECT_EQ(s.maps.depth(0, 0), 5.f);
-  EXPECT_EQ(s.maps.depth(1, 0), 10.f);
+  views(3, 0) = 2;  // seen at the same place by two sources
+  ApplySeedFallback(s.seeds, {2.f, 2}, &s.maps, &views);
   EXPECT_EQ(s.maps.depth(2, 0), 20.f);
   EXPECT_EQ(s.maps.depth(3, 0), 5.f);
   // Without counts (no geometric pass) only the cost decides.
   Scene t;
   t.maps.depth(2, 0) = 5.f;
   t.maps.cost(2, 0) = 0.1f;
-  ApplySeedFallback(t.seeds, {2.f, 2, 0.1f}, &t.maps);
+  ApplySeedFallback(t.seeds, {2.f, 2}, &t.maps);
   EXPECT_EQ(t.maps.depth(2, 0), 5.f);
 }
 

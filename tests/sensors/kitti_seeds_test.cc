@@ -10,6 +10,7 @@
 #include "test_data.h"
 #include "urbanmvs/eval/lidar_ground_truth.h"
 #include "urbanmvs/io/config.h"
+#include "urbanmvs/io/dataset.h"
 #include "urbanmvs/io/kitti_odometry.h"
 #include "urbanmvs/sensors/keypoint_provider.h"
 #include "urbanmvs/sensors/keypoint_tracker.h"
@@ -184,17 +185,16 @@ TEST(KittiSeeds, SeededRunsReduceTheRmseAtHalfResolution) {
   EXPECT_LT(keypoints.metrics.rmse, 1.03 * none.metrics.rmse);
 }
 
-// Issue 4's criterion (5 % of the LiDAR points as seeds, scored on the other 95 %: dense Abs Rel at
-// most half of the unseeded run's) at the scale the CPU allows: the full schedule of
-// configs/kitti.yaml at quarter resolution (306 x 92), frames 5..16 reconstructed and 6..15 scored.
-// Measured (kitti.yaml of 2026-12-13: seed_prior_weight 8, tau 8, N_geom 3): unseeded Abs Rel
-// 0.2015, RMSE 11.21 m; seeded 0.0714, 6.07 m; inside the seeds 0.0235 (the seeds' own 0.0236).
-// With the seed prior at the planar prior's weight (seed_prior_weight 1) the seeded run stayed at
-// 0.128: PatchMatch left the seeded pixels at three times the seeds' own error.
-TEST(KittiSeeds, FivePercentLidarSeedsHalveTheAbsRelAtQuarterResolution) {
-  URBANMVS_REQUIRE_DATA(dir, "kitti_odometry_04");
-  const Sequence seq = DownsampleSequence(ReadKitti(dir, 5, 16, true), 4);
-  ASSERT_EQ(seq.frames[0].camera.width, 306);
+// 5 % of the LiDAR points as seeds, scored on the other 95 %, at the scale the CPU allows: the full
+// schedule of configs/kitti.yaml (without the refiner) at quarter resolution, 12 frames
+// reconstructed and the 10 inner ones scored. Each seeded run is compared with its seeds alone
+// (their Delaunay interpolation, SeedProvider::SeedOnlyDepth) on the same pixels.
+struct SeedRuns {
+  SeedStudyRun none, lidar, alone;
+};
+
+SeedRuns FivePercentSeeds(const Sequence& full) {
+  const Sequence seq = DownsampleSequence(full, 4);
   SeedStudyOptions o;
   io::Config::Load(testing::SourceDir() + "/configs/kitti.yaml")
       .Read("patch_match", &o.patch_match);
@@ -205,26 +205,55 @@ TEST(KittiSeeds, FivePercentLidarSeedsHalveTheAbsRelAtQuarterResolution) {
   std::vector<StudyProvider> providers;
   providers.push_back({"lidar", MakeLidarSeedProvider()});
   const std::vector<SeedStudyRun> runs = RunSeedStudy(seq, providers, o);
-  ASSERT_EQ(runs.size(), 2u);
-  const SeedStudyRun& none = runs[0];
-  const SeedStudyRun& lidar = runs[1];
+  EXPECT_EQ(runs.size(), 3u);
   for (const SeedStudyRun& r : runs) {
-    std::printf("%-6s %5.0f seeds/frame (%.1f%% of the pixels): Abs Rel %.4f, RMSE %.3f m\n",
-                r.provider.c_str(), r.mean_samples, 100 * r.mean_seeded_fraction, r.metrics.abs_rel,
-                r.metrics.rmse);
-    EXPECT_EQ(r.frames, 10);
+    std::printf("%-6s %-10s %5.0f seeds/frame (%.1f%% of the pixels): Abs Rel %.4f, RMSE %.3f m\n",
+                r.provider.c_str(), r.method.c_str(), r.mean_samples, 100 * r.mean_seeded_fraction,
+                r.metrics.abs_rel, r.metrics.rmse);
+    EXPECT_EQ(r.frames, seq.size() - 2);
   }
-  EXPECT_GT(lidar.mean_samples, 300);
-  EXPECT_LE(lidar.metrics.abs_rel, 0.5 * none.metrics.abs_rel);
-  EXPECT_LT(lidar.metrics.rmse, 0.8 * none.metrics.rmse);
-  // Inside the seeded triangles the result keeps the seeds' accuracy (measured 0.025 vs the seeds'
-  // 0.024; 0.076 at seed_prior_weight 1); outside them it is worse but better than unseeded.
-  std::printf("Abs Rel inside the seeds %.4f (the seeds' own %.4f), outside %.4f\n",
-              lidar.abs_rel_seeded, lidar.seed_abs_rel, lidar.abs_rel_unseeded);
-  EXPECT_GT(lidar.seed_abs_rel, 0.0);
-  EXPECT_LT(lidar.abs_rel_seeded, 1.5 * lidar.seed_abs_rel);
-  EXPECT_GT(lidar.abs_rel_unseeded, lidar.abs_rel_seeded);
-  EXPECT_EQ(none.abs_rel_seeded, 0.0);
+  std::printf("Abs Rel inside the seed planes %.4f (the seeds' own %.4f), outside %.4f\n",
+              runs[1].abs_rel_seeded, runs[1].seed_abs_rel, runs[1].abs_rel_unseeded);
+  return {runs[0], runs[1], runs[2]};
+}
+
+// KITTI odometry 04, frames 5..16 at 306 x 92. Measured (2026-12-21, kitti.yaml with the seed
+// fallback of cost 0.2 / 2 views): unseeded Abs Rel 0.2015, RMSE 11.21 m; the seeds alone 0.0620,
+// 3.35 m; seeded PatchMatch 0.0550, 3.21 m. Before the fallback (the seeds only guided PatchMatch)
+// the seeded run had 0.0714, 6.07 m: worse than its seeds.
+TEST(KittiSeeds, FivePercentLidarSeedsBeatTheirInterpolationOnTheHighway) {
+  URBANMVS_REQUIRE_DATA(dir, "kitti_odometry_04");
+  const SeedRuns r = FivePercentSeeds(ReadKitti(dir, 5, 16, true));
+  EXPECT_EQ(r.alone.method, "seeds_only");
+  EXPECT_EQ(r.alone.metrics.num_gt, r.lidar.metrics.num_gt);
+  EXPECT_GT(r.lidar.mean_samples, 300);
+  EXPECT_LE(r.lidar.metrics.abs_rel, 0.5 * r.none.metrics.abs_rel);
+  // The images add to the LiDAR: better than the seeds alone on both metrics.
+  EXPECT_LT(r.lidar.metrics.abs_rel, 0.95 * r.alone.metrics.abs_rel);
+  EXPECT_LT(r.lidar.metrics.rmse, r.alone.metrics.rmse);
+  // Inside the seed planes the result is the seeds' own accuracy.
+  EXPECT_GT(r.lidar.seed_abs_rel, 0.0);
+  EXPECT_LT(r.lidar.abs_rel_seeded, 1.1 * r.lidar.seed_abs_rel);
+  EXPECT_EQ(r.none.abs_rel_seeded, 0.0);
+}
+
+// KITTI raw drive 0013 (city), frames 10..21 at 310 x 93. Measured (2026-12-21, same config):
+// unseeded Abs Rel 0.40; the seeds alone 0.0855, 3.90 m; seeded PatchMatch 0.0842, 3.93 m. On
+// this street PatchMatch adds little to the LiDAR yet (docs/BENCHMARKS.md); the test keeps what
+// holds: far better than unseeded, no worse than the seeds alone, the seeds' accuracy inside their
+// planes.
+TEST(KittiSeeds, FivePercentLidarSeedsHoldTheirInterpolationOnACityStreet) {
+  URBANMVS_REQUIRE_DATA(
+      drive, "kitti_raw_2011_09_26_drive_0013_f0-59/2011_09_26/2011_09_26_drive_0013_sync");
+  io::DatasetOptions d;
+  d.first_frame = 10;
+  d.last_frame = 21;
+  d.load_scans = true;
+  const SeedRuns r = FivePercentSeeds(io::ReadDataset(drive, d));
+  EXPECT_LE(r.lidar.metrics.abs_rel, 0.3 * r.none.metrics.abs_rel);
+  EXPECT_LT(r.lidar.metrics.abs_rel, 1.02 * r.alone.metrics.abs_rel);
+  EXPECT_LT(r.lidar.metrics.rmse, 1.03 * r.alone.metrics.rmse);
+  EXPECT_LT(r.lidar.abs_rel_seeded, 1.1 * r.lidar.seed_abs_rel);
 }
 
 }  // namespace

@@ -303,8 +303,7 @@ struct PatchMatch::Impl {
                                            kFallbackRelativeDepth);
         }
         ApplySeedFallback(fallback,
-                          {options.seed_fallback_cost, options.seed_fallback_views,
-                           options.seed_override_ratio},
+                          {options.seed_fallback_cost, options.seed_fallback_views},
                           &maps, views.empty() ? nullptr : &views);
       }
       std::lock_guard<std::mutex> lock(state_mutex);

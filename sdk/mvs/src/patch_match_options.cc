@@ -1,7 +1,5 @@
 #include "urbanmvs/mvs/patch_match_options.h"
 
-#include <cmath>
-
 #include "urbanmvs/core/options.h"
 
 namespace urbanmvs::mvs {
@@ -68,8 +66,6 @@ bool PatchMatchOptions::Check(std::string* error) const {
                         "must be in [0, 2]");
   URBANMVS_CHECK_OPTION(seed_fallback_views >= 0 && seed_fallback_views <= num_sources,
                         seed_fallback_views, "must be in [0, num_sources]");
-  URBANMVS_CHECK_OPTION(std::isfinite(seed_override_ratio) && seed_override_ratio >= 0.f,
-                        seed_override_ratio, "must be finite and >= 0");
   URBANMVS_CHECK_OPTION_GE(num_threads, 0);
   URBANMVS_CHECK_OPTION_GE(gpu_streams, 1);
   return true;

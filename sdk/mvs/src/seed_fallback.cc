@@ -1,7 +1,5 @@
 #include "urbanmvs/mvs/seed_fallback.h"
 
-#include <cmath>
-
 namespace urbanmvs::mvs {
 
 size_t ApplySeedFallback(const SeedMap& seeds, const SeedFallbackParams& params,
@@ -14,25 +12,21 @@ size_t ApplySeedFallback(const SeedMap& seeds, const SeedFallbackParams& params,
   size_t taken = 0;
   for (int y = 0; y < maps->height(); ++y) {
     for (int x = 0; x < maps->width(); ++x) {
-      const float d = maps->depth(x, y);
-      if (!(d > 0.f)) continue;  // masked
+      if (!(maps->depth(x, y) > 0.f)) continue;  // masked
+      if (seeds.valid(x, y) != 0 && seeds.depth(x, y) > 0.f) {
+        maps->depth(x, y) = seeds.depth(x, y);
+        for (int c = 0; c < 3; ++c) maps->normal(x, y, c) = seeds.normal(x, y, c);
+        ++taken;
+        continue;
+      }
       const int views =
           consistent_views != nullptr ? (*consistent_views)(x, y) : params.min_consistent_views;
       const bool reliable =
           maps->cost(x, y) < params.max_cost && views >= params.min_consistent_views;
-      const bool in_plane = seeds.valid(x, y) != 0 && seeds.depth(x, y) > 0.f;
-      if (in_plane) {
-        const float s = seeds.depth(x, y);
-        if (reliable && std::abs(d - s) > params.override_ratio * s) continue;
-        maps->depth(x, y) = s;
-        for (int c = 0; c < 3; ++c) maps->normal(x, y, c) = seeds.normal(x, y, c);
-        ++taken;
-      } else {
-        const float f = seeds.fallback(x, y);
-        if (reliable || !(f > 0.f)) continue;
-        maps->depth(x, y) = f;
-        ++taken;
-      }
+      const float f = seeds.fallback(x, y);
+      if (reliable || !(f > 0.f)) continue;
+      maps->depth(x, y) = f;
+      ++taken;
     }
   }
   return taken;

@@ -84,15 +84,15 @@ struct PatchMatchOptions {
   // docs/BENCHMARKS.md). > 0.
   float seed_prior_weight = 4.f;
   // What the result keeps of its seeds (mvs/seed_fallback.h; needs SeedMap::fallback, which the
-  // seed providers fill): at the end a pixel keeps PatchMatch's depth only where its cost is below
-  // seed_fallback_cost, at least seed_fallback_views source views agree with it (fusion's check:
-  // reprojection < 2 px, depth within 1 %; counted only after geometric passes) and, inside a
-  // seed plane, it differs from the seed by more than seed_override_ratio; elsewhere it takes the
-  // seeds' own depth. seed_fallback_cost 0 = off (the seeds only guide PatchMatch), in [0, 2];
-  // seed_fallback_views in [0, num_sources].
-  float seed_fallback_cost = 0.f;
-  int seed_fallback_views = 1;
-  float seed_override_ratio = 0.1f;  // fraction of the seed's depth, >= 0
+  // seed providers fill): at the end the seed planes stay, and between them a pixel keeps
+  // PatchMatch's depth only where its cost is below seed_fallback_cost and at least
+  // seed_fallback_views source views agree with it (fusion's check: reprojection < 2 px, depth
+  // within 1 %; counted only after geometric passes); elsewhere it takes the seeds'
+  // interpolation. seed_fallback_cost 0 = off (the seeds only guide PatchMatch, the paper), in
+  // [0, 2]; seed_fallback_views in [0, num_sources]. Chosen on KITTI raw drive 0013 and confirmed
+  // on odometry 04 (docs/BENCHMARKS.md).
+  float seed_fallback_cost = 0.2f;
+  int seed_fallback_views = 2;
 
   // --- Execution ---------------------------------------------------------------------------------
   uint64_t random_seed = 0;  // key of the counter-based random numbers: same seed, same result
@@ -143,7 +143,6 @@ void VisitFields(PatchMatchOptions& o, Visitor& v) {
   v("seed_prior_weight", o.seed_prior_weight);
   v("seed_fallback_cost", o.seed_fallback_cost);
   v("seed_fallback_views", o.seed_fallback_views);
-  v("seed_override_ratio", o.seed_override_ratio);
   v("random_seed", o.random_seed);
   v("num_threads", o.num_threads);
   v("gpu_streams", o.gpu_streams);
