@@ -135,6 +135,9 @@ class LidarSeedProvider : public SeedProvider {
     return TriangulateSamples(samples, frame.camera, options_.triangles);
   }
 
+  // A LiDAR scan interpolated is accurate to a few percent (docs/BENCHMARKS.md).
+  bool FallBackToSeeds() const override { return true; }
+
  private:
   LidarSeedOptions options_;
 };

@@ -127,7 +127,10 @@ std::vector<SeedStudyRun> RunOne(const StudyData& data, SeedProvider* provider,
       std::lock_guard<std::mutex> lock(mutex);
       samples += static_cast<double>(r.samples.size());
       seeded += r.map.empty() ? 0.0 : static_cast<double>(r.map.NumSeeded()) / pixels;
-      if (!r.map.empty()) seed_maps[frame] = r.map;
+      if (!r.map.empty()) {
+        seed_maps[frame] = r.map;
+        seed_maps[frame].fallback = r.seed_only;  // the seeds alone, whether PatchMatch uses them
+      }
       return std::move(r.map);
     };
   }

@@ -91,6 +91,8 @@ class StereoSeedProvider : public SeedProvider {
     return DensifySamples(samples, frame.camera, options_.window);
   }
 
+  bool FallBackToSeeds() const override { return true; }
+
   // The matcher's depth as it is, holes filled by the nearest matched pixel.
   ImageF SeedOnlyDepth(const SparseDepth& samples, const Frame& frame) const override {
     ImageF depth(frame.camera.width, frame.camera.height, 1, 0.f);

@@ -95,7 +95,13 @@ class FixedProvider : public SeedProvider {
   SparseDepth samples_;
 };
 
-TEST(SeedOnly, ComputeGivesTheSeedMapItsSeedOnlyFallback) {
+class TrustingProvider : public FixedProvider {
+ public:
+  using FixedProvider::FixedProvider;
+  bool FallBackToSeeds() const override { return true; }
+};
+
+TEST(SeedOnly, ComputeGivesTheSeedOnlyDepthAndTheFallbackWhereTheProviderTrustsIt) {
   Sequence seq;
   Frame f;
   f.camera = Camera();
@@ -103,13 +109,25 @@ TEST(SeedOnly, ComputeGivesTheSeedMapItsSeedOnlyFallback) {
   seq.frames.push_back(f);
   FixedProvider p({Sample(10, 10, 4.f), Sample(90, 10, 8.f), Sample(50, 50, 6.f)});
   const SeedResult r = p.Compute(seq, 0);
-  ASSERT_FALSE(r.map.fallback.empty());
-  ASSERT_TRUE(r.map.fallback.SameShape(100, 60));
-  EXPECT_FLOAT_EQ(r.map.fallback(10, 10), 4.f);
-  EXPECT_FLOAT_EQ(r.map.fallback(50, 59), 6.f);  // below the triangle: its nearest sample
+  ASSERT_TRUE(r.seed_only.SameShape(100, 60));
+  EXPECT_FLOAT_EQ(r.seed_only(10, 10), 4.f);
+  EXPECT_FLOAT_EQ(r.seed_only(50, 59), 6.f);  // below the triangle: its nearest sample
   // Inside the triangle: between the corners' depths.
-  EXPECT_GT(r.map.fallback(50, 20), 4.f);
-  EXPECT_LT(r.map.fallback(50, 20), 8.f);
+  EXPECT_GT(r.seed_only(50, 20), 4.f);
+  EXPECT_LT(r.seed_only(50, 20), 8.f);
+  // A provider that does not trust its seeds alone (the default) gives PatchMatch no fallback.
+  EXPECT_TRUE(r.map.fallback.empty());
+  TrustingProvider t({Sample(10, 10, 4.f), Sample(90, 10, 8.f), Sample(50, 50, 6.f)});
+  const SeedResult rt = t.Compute(seq, 0);
+  ASSERT_TRUE(rt.map.fallback.SameShape(100, 60));
+  EXPECT_FLOAT_EQ(rt.map.fallback(50, 59), 6.f);
+}
+
+TEST(SeedOnly, DenseSensorsFallBackToTheirSeedsKeypointsDoNot) {
+  EXPECT_TRUE(CreateSeedProvider("lidar")->FallBackToSeeds());
+  EXPECT_TRUE(CreateSeedProvider("stereo")->FallBackToSeeds());
+  EXPECT_FALSE(CreateSeedProvider("tracked_keypoints")->FallBackToSeeds());
+  EXPECT_FALSE(CreateSeedProvider("none")->FallBackToSeeds());
 }
 
 }  // namespace

@@ -35,8 +35,10 @@ struct SeedResult {
   SparseDepth samples;
   size_t num_raw_samples = 0;  // before the quality controls
   // frame.camera.width x height; empty when the provider has no seeds for the frame (random init).
-  // Its `fallback` holds SeedOnlyDepth() (what the seeds give without any image).
+  // Its `fallback` is `seed_only` where the provider trusts its seeds alone (FallBackToSeeds()).
   SeedMap map;
+  // SeedOnlyDepth(samples): what the seeds give without any image (empty with the map).
+  ImageF seed_only;
 };
 
 class SeedProvider {
@@ -65,9 +67,13 @@ class SeedProvider {
   // InterpolateSamples (linear over the samples' Delaunay triangles, nearest sample outside them);
   // dense providers (stereo) fill their holes with the nearest valid pixel instead. Thread-safe.
   virtual ImageF SeedOnlyDepth(const SparseDepth& samples, const Frame& frame) const;
+  // Whether PatchMatch's unreliable pixels take SeedOnlyDepth() (SeedMap::fallback, see
+  // mvs/seed_fallback.h). True for sensors whose seeds alone make an accurate map (LiDAR, stereo);
+  // the default is false: a few hundred keypoints interpolate worse than PatchMatch matches.
+  virtual bool FallBackToSeeds() const { return false; }
 
-  // Samples -> drop masked pixels -> quality controls -> Rasterize, and SeedOnlyDepth as the map's
-  // fallback. Thread-safe after Prepare().
+  // Samples -> drop masked pixels -> quality controls -> Rasterize, and SeedOnlyDepth (the map's
+  // fallback where FallBackToSeeds()). Thread-safe after Prepare().
   SeedResult Compute(const Sequence& sequence, int frame) const;
 
   const SeedQualityOptions& quality() const { return quality_; }
