@@ -43,6 +43,8 @@ bool LidarSeedOptions::Check(std::string* error) const {
       occlusion_window, "must be 0 (auto) or odd and >= 1");
   URBANMVS_CHECK_OPTION(occlusion_ratio > 0 && occlusion_ratio <= 1, occlusion_ratio,
                         "must be in (0, 1]");
+  URBANMVS_CHECK_OPTION(accumulate_frames >= 0 && accumulate_frames <= 50, accumulate_frames,
+                        "must be in [0, 50]");
   if (!triangles.Check(error)) {
     if (error != nullptr) *error = "triangles." + *error;
     return false;
@@ -98,6 +100,57 @@ SparseDepth LidarSamples(const LidarScan& scan, const Pose& T_camera_lidar,
   return samples;
 }
 
+LidarScan AccumulatedScan(const Sequence& sequence, int frame, int k,
+                          const LidarSeedOptions& options) {
+  const LidarScan& own = sequence.scans.at(frame);
+  if (k <= 0) return own;
+  // A neighbour's point is in frame i's free space where an own point within this many pixels lies
+  // farther than (1 + kFreeSpaceMargin) times its depth along (nearly) the same ray.
+  constexpr double kFreeSpaceMargin = 0.1;
+  constexpr int kFreeSpaceRadius = 1;
+  const PinholeCamera& camera = sequence.frames[frame].camera;
+  const Pose& T_cl = sequence.T_camera_lidar;
+  const int w = camera.width, h = camera.height;
+  ImageF own_depth(w, h, 1, 0.f);  // the farthest own point per pixel: what the laser saw through
+  for (const Eigen::Vector4f& p : own.points) {
+    const Eigen::Vector3d X = T_cl * p.head<3>().cast<double>();
+    if (!X.allFinite() || !(X.z() > options.min_depth)) continue;
+    const Eigen::Vector2d uv = camera.Project(X);
+    const int x = static_cast<int>(std::floor(uv.x() + 0.5)),
+              y = static_cast<int>(std::floor(uv.y() + 0.5));
+    if (x < 0 || y < 0 || x >= w || y >= h) continue;
+    own_depth(x, y) = std::max(own_depth(x, y), static_cast<float>(X.z()));
+  }
+  LidarScan out = own;
+  const Pose T_world_lidar = sequence.frames[frame].T_world_camera * T_cl;
+  const int first = std::max(0, frame - k), last = std::min(sequence.size() - 1, frame + k);
+  for (int j = first; j <= last; ++j) {
+    if (j == frame) continue;
+    const Pose T_i_j = T_world_lidar.inverse() * sequence.frames[j].T_world_camera * T_cl;
+    for (const Eigen::Vector4f& p : sequence.scans[j].points) {
+      const Eigen::Vector3d X_lidar = T_i_j * p.head<3>().cast<double>();
+      const Eigen::Vector3d X = T_cl * X_lidar;
+      if (!X.allFinite() || !(X.z() > options.min_depth)) continue;
+      const Eigen::Vector2d uv = camera.Project(X);
+      const int x = static_cast<int>(std::floor(uv.x() + 0.5)),
+                y = static_cast<int>(std::floor(uv.y() + 0.5));
+      if (x < 0 || y < 0 || x >= w || y >= h) continue;
+      bool free_space = false;
+      for (int dy = -kFreeSpaceRadius; dy <= kFreeSpaceRadius && !free_space; ++dy) {
+        for (int dx = -kFreeSpaceRadius; dx <= kFreeSpaceRadius; ++dx) {
+          if (!own_depth.InBounds(x + dx, y + dy)) continue;
+          if (own_depth(x + dx, y + dy) > (1 + kFreeSpaceMargin) * X.z()) {
+            free_space = true;
+            break;
+          }
+        }
+      }
+      if (!free_space) out.points.emplace_back(X_lidar.x(), X_lidar.y(), X_lidar.z(), p.w());
+    }
+  }
+  return out;
+}
+
 namespace {
 
 class LidarSeedProvider : public SeedProvider {
@@ -124,6 +177,10 @@ class LidarSeedProvider : public SeedProvider {
     if (static_cast<size_t>(frame) >= sequence.scans.size()) {
       throw InputError(sequence.source,
                        StrCat("no LiDAR scan for frame ", sequence.frames[frame].name));
+    }
+    if (options_.accumulate_frames > 0) {
+      return LidarSamples(AccumulatedScan(sequence, frame, options_.accumulate_frames, options_),
+                          sequence.T_camera_lidar, sequence.frames[frame].camera, options_);
     }
     return LidarSamples(sequence.scans[frame], sequence.T_camera_lidar,
                         sequence.frames[frame].camera, options_);

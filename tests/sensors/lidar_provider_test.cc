@@ -49,6 +49,68 @@ TEST(LidarProvider, SamplesAreTheVisibleNearestPointsAtTheirProjection) {
   EXPECT_LT(median, 0.01);
 }
 
+// Accumulated LiDAR on the static street: the neighbours' scans, moved into the frame with the
+// known poses, make the seeds denser at the same accuracy; a neighbour's point in the frame's
+// free space (a moved object) is dropped.
+TEST(LidarProvider, AccumulatedScansDensifyTheSeedsAtTheSameAccuracy) {
+  const sim::SyntheticStreet& street = SensorStreet();
+  const Sequence& seq = street.sequence;
+  const int f = 3;
+  auto errors_of = [&](const SparseDepth& samples) {
+    std::vector<double> e;
+    for (const DepthSample& s : samples) {
+      const int x = static_cast<int>(std::floor(s.u + 0.5f)),
+                y = static_cast<int>(std::floor(s.v + 0.5f));
+      const float gt = street.depth[f](x, y);
+      if (gt > 0) e.push_back(std::abs(s.depth - gt) / gt);
+    }
+    return e;
+  };
+  LidarSeedOptions o;
+  const SparseDepth own = LidarSamples(seq.scans[f], seq.T_camera_lidar, seq.frames[f].camera, o);
+  o.accumulate_frames = 2;
+  auto provider = MakeLidarSeedProvider(o);
+  provider->Prepare(seq);
+  const SparseDepth accumulated = provider->Samples(seq, f);
+  const double median_own = Median(errors_of(own)), median_acc = Median(errors_of(accumulated));
+  std::printf("own scan %zu samples (median error %.4f), frames %d..%d %zu (%.4f)\n", own.size(),
+              median_own, f - 2, f + 2, accumulated.size(), median_acc);
+  EXPECT_GT(accumulated.size(), 1.3 * own.size());  // measured 13,289 -> 19,397
+  EXPECT_LT(median_acc, 0.01);
+  // The scan of frame f holds its own points first, unchanged.
+  const LidarScan scan = AccumulatedScan(seq, f, 2, o);
+  ASSERT_GT(scan.points.size(), seq.scans[f].points.size());
+  EXPECT_EQ(scan.points[0], seq.scans[f].points[0]);
+  EXPECT_EQ(AccumulatedScan(seq, f, 0, o).points.size(), seq.scans[f].points.size());
+  // Of two points a neighbour puts on the ray of one of frame f's own points, the one in front of
+  // it (where frame f's laser saw through: a car that has moved) is dropped, the one behind kept.
+  Sequence ghost = seq;
+  ghost.scans[f - 1].points.clear();
+  ghost.scans[f + 1].points.clear();
+  Eigen::Vector3d X_own = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector4f& p : seq.scans[f].points) {
+    X_own = seq.T_camera_lidar * p.head<3>().cast<double>();
+    const Eigen::Vector2d uv = seq.frames[f].camera.Project(X_own);
+    if (X_own.z() > 2.0 && seq.frames[f].camera.InImage(uv.x(), uv.y())) break;
+  }
+  ASSERT_GT(X_own.z(), 2.0);
+  const Pose T_next_f = (seq.frames[f + 1].T_world_camera * seq.T_camera_lidar).inverse() *
+                        seq.frames[f].T_world_camera;
+  for (double scale : {0.5, 1.5}) {
+    const Eigen::Vector3d X = T_next_f * (scale * X_own);
+    ghost.scans[f + 1].points.emplace_back(X.x(), X.y(), X.z(), 0.5f);
+  }
+  const LidarScan kept = AccumulatedScan(ghost, f, 1, o);
+  ASSERT_EQ(kept.points.size(), seq.scans[f].points.size() + 1);
+  const Eigen::Vector3d back = seq.T_camera_lidar * kept.points.back().head<3>().cast<double>();
+  EXPECT_NEAR(back.z(), 1.5 * X_own.z(), 1e-3);
+  LidarSeedOptions bad;
+  bad.accumulate_frames = -1;
+  std::string error;
+  EXPECT_FALSE(bad.Check(&error));
+  EXPECT_NE(error.find("accumulate_frames"), std::string::npos);
+}
+
 TEST(LidarProvider, TrianglePlanesMatchTheRoad) {
   const sim::SyntheticStreet& street = SensorStreet();
   auto provider = MakeLidarSeedProvider();

@@ -32,6 +32,11 @@ struct LidarSeedOptions {
   // in (0, 1]. Looser than the ground truth's 0.9: the road far ahead changes depth fast from row
   // to row, and a lost road seed costs more than a background seed that PatchMatch corrects.
   double occlusion_ratio = 0.8;
+  // Accumulated LiDAR: the scans of frames i - k .. i + k (known poses) join frame i's, as in any
+  // mapping stack, so seeds densify over time. A neighbour's point is dropped where frame i's own
+  // scan sees clearly farther along the same ray (free space: a car that has moved), then the
+  // z-buffer and the occlusion filter treat all points alike. 0 = frame i's scan alone, >= 0.
+  int accumulate_frames = 0;
   LidarSeedMode mode = LidarSeedMode::kTriangles;
   TrianglePlaneOptions triangles;  // section "triangles"
   int window = 5;                  // kDensify: window side, pixels, odd, >= 1
@@ -46,6 +51,7 @@ void VisitFields(LidarSeedOptions& o, V& v) {
   v("max_depth", o.max_depth);
   v("occlusion_window", o.occlusion_window);
   v("occlusion_ratio", o.occlusion_ratio);
+  v("accumulate_frames", o.accumulate_frames);
   v("mode", o.mode);
   v.Section("triangles", o.triangles);
   v("window", o.window);
@@ -55,6 +61,12 @@ void VisitFields(LidarSeedOptions& o, V& v) {
 // Throws std::invalid_argument with Check()'s message. Prepare() throws InputError(sequence.source,
 // ...) when the sequence has no scans or no LiDAR extrinsic.
 std::unique_ptr<SeedProvider> MakeLidarSeedProvider(const LidarSeedOptions& options = {});
+
+// The scans of sequence.frames[frame - k .. frame + k] in frame's LiDAR frame (its own scan as it
+// is, the neighbours' points without those in its free space; see accumulate_frames). Needs one
+// scan per frame and the extrinsic.
+LidarScan AccumulatedScan(const Sequence& sequence, int frame, int k,
+                          const LidarSeedOptions& options = {});
 
 // The visible LiDAR samples of one camera: nearest point per pixel at its sub-pixel projection,
 // occlusion filtered. Exposed for tests and tools.
