@@ -16,3 +16,11 @@ for D in $SETS; do
   run study_${S}_50 300 $U seed-study .devdata/$D --config configs/kitti.yaml --backend cuda --providers lidar --counts 1000,all --seed-fraction 0.5 --out "$OUT/json/study_${S}_50" --quiet
   run study_${S}_kp 300 $U seed-study .devdata/$D --config configs/kitti.yaml --backend cuda --providers tracked_keypoints --counts all --seed-fraction 0.05 --out "$OUT/json/study_${S}_kp" --quiet
 done
+# Accumulated LiDAR (SEED_ACCUMULATE="1 2": seeds.lidar.accumulate_frames), 5 % of each scan, all seeds.
+for K in ${SEED_ACCUMULATE:-}; do
+  { cat configs/kitti.yaml; printf 'seeds:\n  lidar:\n    accumulate_frames: %s\n' "$K"; } >"$OUT/acc$K.yaml"
+  for D in $SETS; do
+    S=$(basename $D)
+    run study_${S}_acc$K 300 $U seed-study .devdata/$D --config "$OUT/acc$K.yaml" --backend cuda --providers lidar --counts all --seed-fraction 0.05 --out "$OUT/json/study_${S}_acc$K" --quiet
+  done
+done
