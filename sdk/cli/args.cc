@@ -1,6 +1,8 @@
 #include "args.h"
 
+#include <cerrno>
 #include <cstdlib>
+#include <limits>
 
 namespace urbanmvs::cli {
 
@@ -49,8 +51,11 @@ int Args::GetInt(const std::string& name, int fallback) const {
   if (!Has(name)) return fallback;
   const std::string v = Get(name);
   char* end = nullptr;
+  errno = 0;
   const long x = std::strtol(v.c_str(), &end, 10);
   if (v.empty() || *end != '\0') throw UsageError("--" + name + ": not an integer: '" + v + "'");
+  if (errno == ERANGE || x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
+    throw UsageError("--" + name + ": out of range: '" + v + "'");
   return static_cast<int>(x);
 }
 
@@ -68,10 +73,13 @@ std::pair<int, int> Args::GetRange(const std::string& name, std::pair<int, int> 
   const std::string v = Get(name);
   auto parse = [&](const std::string& s) {
     char* end = nullptr;
+    errno = 0;
     const long x = std::strtol(s.c_str(), &end, 10);
     if (s.empty() || *end != '\0' || x < 0) {
       throw UsageError("--" + name + ": expected A:B, A: or A with frame numbers >= 0, got '" + v + "'");
     }
+    if (errno == ERANGE || x > std::numeric_limits<int>::max())
+      throw UsageError("--" + name + ": frame number out of range in '" + v + "'");
     return static_cast<int>(x);
   };
   const size_t colon = v.find(':');

@@ -98,6 +98,7 @@ int RunDepth(int argc, char** argv) {
   });
   progress.Finish();
   const mvs::PatchMatchStats& st = patch_match.stats();
+  if (st.frames == 0) throw InputError(path, NothingReconstructed(options, sequence.size()));
   std::printf("depth maps of %d frames in %s (%d skipped), %.1f ms per frame\n", st.frames,
               out.string().c_str(), st.skipped_frames, 1e3 * st.total / std::max(1, st.frames));
   return 0;

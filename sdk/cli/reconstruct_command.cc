@@ -131,6 +131,14 @@ int RunReconstruct(int argc, char** argv) {
     tile_map.Insert(b.cloud);
   }
   progress.Finish();
+  if (resume_from < n && patch_match.stats().frames == 0) {
+    throw InputError(source, NothingReconstructed(patch_match.options(), n - resume_from));
+  }
+  if (points == 0) {
+    LogWarning(StrCat("reconstruct: 0 fused points: no pixel was seen consistently by ",
+                      "fusion.min_views source views (check the poses, the depth range and the "
+                      "fusion section of the config)"));
+  }
   tile_map.Finalize(n);
 
   // --- Export ------------------------------------------------------------------------------------

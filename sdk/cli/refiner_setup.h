@@ -1,10 +1,12 @@
-// The Ref stage of a command's PatchMatch run, one copy for every command that runs PatchMatch.
+// What the commands that run PatchMatch share: the Ref stage, and the error of a run that could
+// reconstruct nothing.
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "args.h"
+#include "urbanmvs/core/log.h"
 #include "urbanmvs/mvs/patch_match_options.h"
 #include "urbanmvs/refine/graph_refiner.h"
 
@@ -20,6 +22,14 @@ inline std::unique_ptr<refine::GraphRefiner> MakeRefiner(
   if (!options.Check(&error)) throw UsageError("refine." + error);
   if (!patch_match.refine) return nullptr;
   return std::make_unique<refine::GraphRefiner>(options);
+}
+
+// Why a run of `frames` frames reconstructed none (every frame was skipped for want of sources).
+inline std::string NothingReconstructed(const mvs::PatchMatchOptions& patch_match, int frames) {
+  return StrCat("no frame could be reconstructed: none of the ", frames,
+                " frame(s) has a source view at least patch_match.min_baseline ",
+                patch_match.min_baseline, " m away within ", patch_match.max_source_offset,
+                " frames (a single frame, or a car that does not move)");
 }
 
 }  // namespace urbanmvs::cli

@@ -145,6 +145,16 @@ TEST(DepthCommand, BadInputGivesOneLineErrors) {
             std::string::npos);
   const std::string range = ErrorOf<InputError>({f.street, "--out", out, "--frames", "7:9"});
   EXPECT_NE(range.find("no frames"), std::string::npos) << range;
+  // Numbers beyond int are refused, not wrapped (4294967297 used to run frame 1).
+  const std::string wrap =
+      ErrorOf<UsageError>({f.street, "--out", out, "--frames", "4294967297:4294967298"});
+  EXPECT_NE(wrap.find("out of range"), std::string::npos) << wrap;
+  // One frame has no source: an error naming the dataset and the reason (it used to hang).
+  const std::string single =
+      ErrorOf<InputError>({f.street, "--config", f.config, "--out", out, "--frames", "2:2"});
+  EXPECT_NE(single.find(f.street), std::string::npos) << single;
+  EXPECT_NE(single.find("no frame could be reconstructed"), std::string::npos) << single;
+  EXPECT_NE(single.find("min_baseline"), std::string::npos) << single;
 }
 
 }  // namespace

@@ -129,13 +129,18 @@ TEST_F(EvalCommand, ColmapBinAndPfmAreMatchedByFrameName) {
   EXPECT_NEAR(JsonNumberAfter(json, "\"mean\"", "abs_rel"), 0.15, 1e-12);
   EXPECT_NEAR(JsonNumberAfter(json, "\"mean\"", "sq_rel"), 0.55, 1e-12);
 
-  // Two files of one frame that are not COLMAP's pair: ambiguous.
-  WriteDepthPng(pfm + "/000010.png", 2, 2, {10, 20, 5, 0});
-  EXPECT_EQ(
-      EvalError({colmap, pfm}),
-      pfm + ": two depth files for frame 000010: 000010.pfm and 000010.png (keep one per frame)");
-  // A 3-channel PFM is not a depth map.
+  // A float map and its 16-bit PNG (as `urbanmvs depth` writes them): the float map is scored.
+  WriteDepthPng(pfm + "/000010.png", 2, 2, {1, 1, 1, 0});
+  ASSERT_EQ(Eval({colmap, pfm, "--json", json_path}), 0);
+  EXPECT_NEAR(JsonNumberAfter(ReadText(json_path), "\"mean\"", "abs_rel"), 0.15, 1e-12);
+  // Two float maps of one frame: ambiguous.
   std::filesystem::remove(pfm + "/000010.png");
+  io::WriteColmapArray(pfm + "/000010.depth.bin", Map(2, 2, {10, 20, 5, 0}));
+  EXPECT_EQ(EvalError({colmap, pfm}), pfm +
+                                          ": two depth files for frame 000010: 000010.depth.bin "
+                                          "and 000010.pfm (keep one per frame)");
+  std::filesystem::remove(pfm + "/000010.depth.bin");
+  // A 3-channel PFM is not a depth map.
   io::WritePfm(pfm + "/000010.pfm", ImageF(2, 2, 3, 1.0f));
   EXPECT_EQ(EvalError({colmap, pfm}),
             pfm + "/000010.pfm: a depth map has 1 channel, this file has 3");

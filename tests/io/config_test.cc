@@ -1,6 +1,7 @@
 #include "urbanmvs/io/config.h"
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -182,6 +183,19 @@ TEST(Config, TypeErrorsNameFileKeyAndLine) {
                    "expected a map of sections at the top level");
   ExpectInputError([] { Config::FromString("mvs:\n  a: 1\n  a: 2\n", "twice.yaml"); }, "twice.yaml",
                    "key 'mvs.a' appears twice (lines 2 and 3)");
+}
+
+// A device or a huge file given as the config is refused after 16 MiB instead of being read
+// without end (`--config /dev/zero`).
+TEST(Config, AnEndlessFileIsRefused) {
+  if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero here";
+  try {
+    Config::Load("/dev/zero");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("larger than"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Config, FilesAndToYamlRoundTrip) {

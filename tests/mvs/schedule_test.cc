@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <atomic>
 #include <mutex>
+#include <chrono>
 #include <set>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -31,6 +33,56 @@ StagePlan MakePlan(int frames, int levels, int geom) {
     plan.skipped.push_back(false);
   }
   return plan;
+}
+
+// A run in which no frame can be reconstructed (one frame, a stopped car) retires every frame and
+// returns; it used to wait forever, since only the end of a stage retired frames.
+TEST(Schedule, FramesThatRunNoStageRetireAndTheRunReturns) {
+  for (int frames : {1, 3}) {
+    for (int workers : {1, 4}) {
+      StagePlan plan = MakePlan(frames, 2, 1);
+      plan.skipped.assign(frames, true);
+      for (auto& s : plan.sources) s.clear();
+      struct Shared {
+        std::mutex m;
+        std::vector<int> retired;
+        int runs = 0;
+        std::atomic<bool> finished{false};
+      };
+      // Heap-allocated and leaked if the run hangs, so that a detached hung thread stays valid.
+      auto* shared = new Shared;
+      auto* plan_copy = new StagePlan(plan);
+      std::thread t([shared, plan_copy, workers] {
+        StageScheduler::Callbacks cb;
+        cb.run = [shared](int, int, int) {
+          std::lock_guard<std::mutex> lock(shared->m);
+          ++shared->runs;
+        };
+        cb.retire = [shared](int f) {
+          std::lock_guard<std::mutex> lock(shared->m);
+          shared->retired.push_back(f);
+        };
+        cb.unpublish = [](int, int) {};
+        StageScheduler(*plan_copy, workers, cb).Run();
+        shared->finished = true;
+      });
+      for (int i = 0; i < 200 && !shared->finished; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+      }
+      if (!shared->finished) {
+        t.detach();
+        ADD_FAILURE() << frames << " skipped frames, " << workers << " workers: Run() hangs";
+        continue;
+      }
+      t.join();
+      EXPECT_EQ(shared->runs, 0);
+      std::vector<int> expected(frames);
+      for (int f = 0; f < frames; ++f) expected[f] = f;
+      EXPECT_EQ(shared->retired, expected);
+      delete shared;
+      delete plan_copy;
+    }
+  }
 }
 
 class ScheduleTest : public ::testing::TestWithParam<int> {};

@@ -81,6 +81,13 @@ TEST(SimulateCommand, BadArgumentsAreOneLineErrors) {
   EXPECT_THROW(Simulate({}), cli::UsageError);
   EXPECT_THROW(Simulate({"/tmp/x", "--colour"}), cli::UsageError);
   EXPECT_THROW(Simulate({"/tmp/x", "--width", "wide"}), cli::UsageError);
+  // 4294967456 = 2^32 + 160 used to wrap to a 160-pixel image.
+  try {
+    Simulate({"/tmp/x", "--width", "4294967456"});
+    FAIL() << "no exception";
+  } catch (const cli::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--width: out of range"), std::string::npos) << e.what();
+  }
   std::string help;
   EXPECT_EQ(Simulate({"--help"}, &help), 0);
   EXPECT_NE(help.find("usage: urbanmvs simulate OUT"), std::string::npos);

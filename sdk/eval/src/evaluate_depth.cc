@@ -35,10 +35,13 @@ std::string FrameName(const fs::path& p) {
 
 // COLMAP writes <image>.photometric.bin and <image>.geometric.bin side by side; the geometric map
 // is its final one. 2 = geometric, 1 = photometric, 0 = anything else.
-int ColmapRank(const std::string& file_name) {
-  if (file_name.find(".geometric.") != std::string::npos) return 2;
-  if (file_name.find(".photometric.") != std::string::npos) return 1;
-  return 0;
+// Which of two files of one frame is scored: COLMAP's geometric map over its photometric one, and
+// a float map (.bin, .pfm) over a 16-bit PNG (`urbanmvs depth` writes both: the PNG is the
+// quantized copy). Equal ranks are ambiguous.
+int DepthFileRank(const std::string& file_name) {
+  if (file_name.find(".geometric.") != std::string::npos) return 3;
+  if (file_name.find(".photometric.") != std::string::npos) return 2;
+  return Lower(fs::path(file_name).extension().string()) == ".png" ? 0 : 1;
 }
 
 bool ParseFrameNumber(const std::string& frame, int* number) {
@@ -118,9 +121,9 @@ std::vector<DepthFile> ListDepthFiles(const std::string& path) {
     if (frame.empty()) continue;  // hidden files such as ".tmp.png"
     auto [it, inserted] = by_frame.emplace(frame, candidate);
     if (inserted) continue;
-    const int rank_old = ColmapRank(it->second.filename().string());
-    const int rank_new = ColmapRank(candidate.filename().string());
-    if (rank_old == 0 || rank_new == 0 || rank_old == rank_new) {
+    const int rank_old = DepthFileRank(it->second.filename().string());
+    const int rank_new = DepthFileRank(candidate.filename().string());
+    if (rank_old == rank_new) {
       throw InputError(
           path, StrCat("two depth files for frame ", frame, ": ", it->second.filename().string(),
                        " and ", candidate.filename().string(), " (keep one per frame)"));

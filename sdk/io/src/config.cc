@@ -305,7 +305,8 @@ Config Config::FromString(const std::string& yaml_text, const std::string& sourc
 }
 
 Config Config::Load(const std::string& path) {
-  return FromString(internal::ReadFileBytes(path), path);
+  constexpr size_t kMaxConfigBytes = 16u << 20;  // far beyond any config; /dev/zero stops here
+  return FromString(internal::ReadFileBytes(path, kMaxConfigBytes), path);
 }
 
 ConfigReader Config::Reader(const std::string& section) const {

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
 
 namespace urbanmvs::io::internal {
 
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 
 std::string OpenErrorProblem() { return std::string("cannot open: ") + std::strerror(errno); }
 
-std::string ReadFileBytes(const std::string& path) {
+std::string ReadFileBytes(const std::string& path, size_t max_bytes) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path, "cannot open: is a folder, not a file");
   std::FILE* f = std::fopen(path.c_str(), "rb");
@@ -28,7 +29,13 @@ std::string ReadFileBytes(const std::string& path) {
   std::string bytes;
   char buffer[1 << 16];
   size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) bytes.append(buffer, n);
+  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) {
+    bytes.append(buffer, n);
+    if (bytes.size() > max_bytes) {
+      std::fclose(f);
+      throw InputError(path, StrCat("larger than ", max_bytes, " bytes: not the file expected here"));
+    }
+  }
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
   if (failed) throw InputError(path, "read error");

@@ -5,13 +5,16 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
 namespace urbanmvs::io::internal {
 
-// The whole file as bytes. Throws InputError(path, "cannot open: <reason>") when it cannot be read.
-std::string ReadFileBytes(const std::string& path);
+// The whole file as bytes. Throws InputError(path, "cannot open: <reason>") when it cannot be read,
+// and InputError(path, "larger than ...") past max_bytes (a device or the wrong file).
+std::string ReadFileBytes(const std::string& path,
+                          size_t max_bytes = std::numeric_limits<size_t>::max());
 
 // "cannot open: No such file or directory" from errno, for InputError problems.
 std::string OpenErrorProblem();

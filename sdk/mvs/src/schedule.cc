@@ -79,6 +79,14 @@ void StageScheduler::Worker(int worker) {
         ++admitted_;
         continue;
       }
+      // Frames that run no stage (skipped: no usable source) retire here, as no stage end will
+      // retire them when no other frame runs.
+      const int before = next_retire_;
+      RetireInOrder();
+      if (error_ || next_retire_ != before) {
+        cv_.notify_all();
+        continue;
+      }
       cv_.wait(lock);
       continue;
     }
@@ -127,7 +135,10 @@ void StageScheduler::AfterStage(int frame) {
   };
   collect(frame);
   for (int s : plan_.sources[frame]) collect(s);
+  RetireInOrder();
+}
 
+void StageScheduler::RetireInOrder() {
   // Retire in frame order, one thread at a time, outside the lock.
   if (retiring_) return;
   retiring_ = true;

@@ -50,6 +50,7 @@ class StageScheduler {
   bool Ready(int frame) const;
   void Worker(int worker);
   void AfterStage(int frame);
+  void RetireInOrder();
 
   const StagePlan& plan_;
   const int num_frames_;

@@ -26,8 +26,9 @@ struct DepthFile {
 };
 
 // The depth files of `path`: the file itself, or the files of a folder with a depth extension
-// (.png, .bin, .pfm), sorted by frame. In a folder holding COLMAP's photometric and geometric maps
-// of a frame, the geometric one is taken; any other two files of one frame are an error. Throws
+// (.png, .bin, .pfm), sorted by frame. Of two files of one frame, COLMAP's geometric map is taken
+// over its photometric one and a float map (.bin, .pfm) over a 16-bit PNG (so the output folder of
+// `urbanmvs depth` is read as it is); two files of the same kind are an error. Throws
 // InputError naming the path if it does not exist or a folder holds no depth file.
 std::vector<DepthFile> ListDepthFiles(const std::string& path);
 
