@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 
 #include "args.h"
@@ -18,6 +20,7 @@
 #include "urbanmvs/distributed/shard_plan.h"
 #include "urbanmvs/export/map_export.h"  // ExportOptions only, unless URBANMVS_CLI_WITH_EXPORT
 #include "urbanmvs/fusion/streaming_fusion.h"
+#include "urbanmvs/io/file_io.h"
 #include "urbanmvs/map/tile_map.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/refine/graph_refiner.h"
@@ -45,6 +48,35 @@ const char kUsage[] =
     "  --backend B       cpu or cuda, for PatchMatch and the refiner (overrides the config)\n"
     "  --seeds P         seed provider (overrides seeds.provider): ";
 
+// What a map folder was made from (its run.txt): a resumed run must read the same frames, or the map
+// would claim frames it never fused, or fuse some twice.
+constexpr const char* kRunFile = "run.txt";
+
+std::string RunIdentity(const std::string& source, const Sequence& sequence) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(source, ec);
+  return StrCat("dataset ", ec ? source : canonical.string(), "\nframes ", sequence.size(),
+                " from ", sequence.frames.front().index, " to ", sequence.frames.back().index,
+                "\n");
+}
+
+// Before a resume touches the map: the same dataset and frames as the run that made it.
+void CheckResumedRun(const fs::path& out, const std::string& identity) {
+  const fs::path path = out / kRunFile;
+  std::ifstream in(path);
+  if (!in) return;  // a map of an earlier version: nothing to compare
+  const std::string made((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (made == identity) return;
+  auto one_line = [](std::string text) {
+    for (char& c : text) c = c == '\n' ? ';' : c;
+    return text;
+  };
+  throw InputError(path.string(),
+                   StrCat("the map was made from ", one_line(made), " this run reads ",
+                          one_line(identity),
+                          " --resume continues the same dataset and --frames (nothing changed)"));
+}
+
 }  // namespace
 
 int RunReconstruct(int argc, char** argv) {
@@ -70,8 +102,12 @@ int RunReconstruct(int argc, char** argv) {
 
   // --- Map ---------------------------------------------------------------------------------------
   const fs::path out = args.Get("out");
+  const std::string identity = RunIdentity(source, sequence);
+  if (args.Has("resume")) CheckResumedRun(out, identity);
   map::TileMap tile_map(out.string(), s.map, map::LocalMapFrame(s.map.world_up),
                         args.Has("resume") ? map::OpenMode::kResume : map::OpenMode::kCreate);
+  if (!args.Has("resume") || !fs::exists(out / kRunFile))
+    io::WriteFileAtomically((out / kRunFile).string(), identity);
   const int n = sequence.size();
   const int resume_from = std::min(n, tile_map.next_frame());
   if (resume_from >= n && tile_map.resumed()) {

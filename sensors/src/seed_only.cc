@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "triangle_raster.h"
 #include "urbanmvs/core/delaunay.h"
 
 namespace urbanmvs::sensors {
@@ -62,30 +63,12 @@ ImageF InterpolateSamples(const SparseDepth& samples, const PinholeCamera& camer
   FillFromNearestSite(&nearest);
   ImageF out = nearest;
   for (const auto& t : DelaunayTriangulation(pixels)) {
-    const Eigen::Vector2d p0 = pixels[t[0]].cast<double>();
-    const Eigen::Vector2d p1 = pixels[t[1]].cast<double>();
-    const Eigen::Vector2d p2 = pixels[t[2]].cast<double>();
-    const double area =
-        (p1.x() - p0.x()) * (p2.y() - p0.y()) - (p2.x() - p0.x()) * (p1.y() - p0.y());
-    if (area == 0) continue;
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({p0.x(), p1.x(), p2.x()}))));
-    const int x1 =
-        std::min(w - 1, static_cast<int>(std::floor(std::max({p0.x(), p1.x(), p2.x()}))));
-    const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({p0.y(), p1.y(), p2.y()}))));
-    const int y1 =
-        std::min(h - 1, static_cast<int>(std::floor(std::max({p0.y(), p1.y(), p2.y()}))));
-    constexpr double kEps = 1e-6;
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        const double l1 =
-            ((x - p0.x()) * (p2.y() - p0.y()) - (p2.x() - p0.x()) * (y - p0.y())) / area;
-        const double l2 =
-            ((p1.x() - p0.x()) * (y - p0.y()) - (x - p0.x()) * (p1.y() - p0.y())) / area;
-        const double l0 = 1.0 - l1 - l2;
-        if (l0 < -kEps || l1 < -kEps || l2 < -kEps) continue;
-        out(x, y) = static_cast<float>(l0 * depths[t[0]] + l1 * depths[t[1]] + l2 * depths[t[2]]);
-      }
-    }
+    internal::ForEachPixelInTriangle(
+        pixels[t[0]].cast<double>(), pixels[t[1]].cast<double>(), pixels[t[2]].cast<double>(), w,
+        h, [&](int x, int y, double l0, double l1, double l2) {
+          out(x, y) =
+              static_cast<float>(l0 * depths[t[0]] + l1 * depths[t[1]] + l2 * depths[t[2]]);
+        });
   }
   return out;
 }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "triangle_raster.h"
 #include "urbanmvs/core/delaunay.h"
 #include "urbanmvs/core/options.h"
 
@@ -83,39 +84,21 @@ SeedMap TriangulateSamples(const SparseDepth& samples, const PinholeCamera& came
     const double nA = n.dot(A);
     const float conf = std::min({confidence[t[0]], confidence[t[1]], confidence[t[2]]});
 
-    // Rasterize: barycentric coordinates of pixel centres in the triangle's image footprint.
-    const Eigen::Vector2d p0 = pixels[t[0]].cast<double>();
-    const Eigen::Vector2d p1 = pixels[t[1]].cast<double>();
-    const Eigen::Vector2d p2 = pixels[t[2]].cast<double>();
-    const double area =
-        (p1.x() - p0.x()) * (p2.y() - p0.y()) - (p2.x() - p0.x()) * (p1.y() - p0.y());
-    if (area == 0) continue;
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({p0.x(), p1.x(), p2.x()}))));
-    const int x1 =
-        std::min(w - 1, static_cast<int>(std::floor(std::max({p0.x(), p1.x(), p2.x()}))));
-    const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({p0.y(), p1.y(), p2.y()}))));
-    const int y1 =
-        std::min(h - 1, static_cast<int>(std::floor(std::max({p0.y(), p1.y(), p2.y()}))));
-    constexpr double kEps = 1e-6;
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        if (map.valid(x, y)) continue;
-        const double l1 =
-            ((x - p0.x()) * (p2.y() - p0.y()) - (p2.x() - p0.x()) * (y - p0.y())) / area;
-        const double l2 =
-            ((p1.x() - p0.x()) * (y - p0.y()) - (x - p0.x()) * (p1.y() - p0.y())) / area;
-        const double l0 = 1.0 - l1 - l2;
-        if (l0 < -kEps || l1 < -kEps || l2 < -kEps) continue;
-        const Eigen::Vector3d ray = camera.Unproject(x, y, 1.0);
-        const double z = nA / n.dot(ray);
-        if (!(z > 0) || !std::isfinite(z)) continue;
-        map.depth(x, y) = static_cast<float>(z);
-        for (int k = 0; k < 3; ++k) map.normal(x, y, k) = static_cast<float>(n[k]);
-        map.confidence(x, y) = conf;
-        map.valid(x, y) = 1;
-        ++s.num_seeded_pixels;
-      }
-    }
+    // Rasterize: barycentric coordinates of pixel centres in the triangle's image footprint; a
+    // pixel on a shared edge goes to the first triangle.
+    internal::ForEachPixelInTriangle(
+        pixels[t[0]].cast<double>(), pixels[t[1]].cast<double>(), pixels[t[2]].cast<double>(), w,
+        h, [&](int x, int y, double, double, double) {
+          if (map.valid(x, y)) return;
+          const Eigen::Vector3d ray = camera.Unproject(x, y, 1.0);
+          const double z = nA / n.dot(ray);
+          if (!(z > 0) || !std::isfinite(z)) return;
+          map.depth(x, y) = static_cast<float>(z);
+          for (int k = 0; k < 3; ++k) map.normal(x, y, k) = static_cast<float>(n[k]);
+          map.confidence(x, y) = conf;
+          map.valid(x, y) = 1;
+          ++s.num_seeded_pixels;
+        });
   }
   if (stats != nullptr) *stats = s;
   return map;

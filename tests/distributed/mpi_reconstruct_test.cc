@@ -173,6 +173,15 @@ TEST_F(MpiReconstructTest, AKilledAndResumedReconstructionGivesTheSameMap) {
     EXPECT_FALSE(partial.complete());
     EXPECT_EQ(partial.next_frame(), 10);
   }
+  // Resuming with other frames is refused before the map is touched (it used to mark the map
+  // complete with frames never fused).
+  const Result other = Shell(cli + Flags(Out("resumed")) + " --frames 0:5 --resume");
+  EXPECT_NE(other.exit_code, 0) << other.output;
+  EXPECT_NE(other.output.find("run.txt"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("--resume continues the same dataset and --frames"),
+            std::string::npos)
+      << other.output;
+  EXPECT_EQ(map::MapReader(Out("resumed")).next_frame(), 10);
   const Result resumed = Shell(cli + Flags(Out("resumed")) + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   const double diff = MaxDifference(Out("uninterrupted"), Out("resumed"));

@@ -253,6 +253,15 @@ TEST(KittiOdometry, BadInput) {
     ExpectInputError([&] { ReadKittiOdometry(dir, options); }, dir + "/calib.txt",
                      "line 3 (P2): 'nan' is not a finite number");
   }
+  {  // one image of another size: its intrinsics would be wrong (it used to be read with them)
+    const std::string dir = FreshCopy("odo_image_size");
+    const Sequence seq = ReadKittiOdometry(dir, options);
+    const int w = seq.frames[0].camera.width, h = seq.frames[0].camera.height;
+    WritePng(dir + "/image_2/" + seq.frames[1].name, ImageU8(w + 40, h + 16, 1, 100));
+    ExpectInputError([&] { ReadKittiOdometry(dir, options); },
+                     dir + "/image_2/" + seq.frames[1].name,
+                     StrCat("is ", w + 40, "x", h + 16, ", but ", seq.frames[0].name));
+  }
   {  // a truncated calibration: P3 and Tr are cut
     const std::string dir = FreshCopy("odo_cut_calib");
     const std::string calib = ReadBytes(dir + "/calib.txt");

@@ -81,11 +81,15 @@ TEST(SeedFallback, AResultNeedsTheAgreementOfEnoughSourceViews) {
   ApplySeedFallback(s.seeds, {2.f, 2}, &s.maps, &views);
   EXPECT_EQ(s.maps.depth(2, 0), 20.f);
   EXPECT_EQ(s.maps.depth(3, 0), 5.f);
-  // Without counts (no geometric pass) only the cost decides.
+  // Without counts (no geometric pass) a result that needs two views cannot be verified; one that
+  // needs none is judged by its cost alone.
   Scene t;
   t.maps.depth(2, 0) = 5.f;
   t.maps.cost(2, 0) = 0.1f;
   ApplySeedFallback(t.seeds, {2.f, 2}, &t.maps);
+  EXPECT_EQ(t.maps.depth(2, 0), 20.f);
+  t.maps.depth(2, 0) = 5.f;
+  ApplySeedFallback(t.seeds, {2.f, 0}, &t.maps);
   EXPECT_EQ(t.maps.depth(2, 0), 5.f);
 }
 

@@ -15,10 +15,11 @@ urbanmvs_add_test(sensors_patch_match_test SOURCES seeded_patch_match_test.cc
   TIMEOUT 900)
 
 
-# Real KITTI odometry 04 (skipped when absent): keypoints against the LiDAR, seeded runs at half resolution.
+# Real KITTI odometry 04 and raw drive 0013 (skipped when absent): keypoints against the LiDAR, seeded runs at
+# half and quarter resolution against unseeded runs and against the seeds alone.
 urbanmvs_add_test(sensors_kitti_test SOURCES kitti_seeds_test.cc
   DEPS urbanmvs::sensors urbanmvs::eval urbanmvs::io
-  TIMEOUT 900)
+  TIMEOUT 1800)
 # The seed study library and `urbanmvs seed-study` (the command function compiled with the CLI's flag parser).
 urbanmvs_add_test(sensors_study_test
   SOURCES seed_study_test.cc seed_study_command_test.cc ${PROJECT_SOURCE_DIR}/sdk/cli/seed_study_command.cc

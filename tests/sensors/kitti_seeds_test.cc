@@ -157,7 +157,7 @@ TEST(KittiSeeds, SeededRunsReduceTheRmseAtHalfResolution) {
   k.path = dir + "/colmap_sparse";
   providers.push_back({"keypoints", MakeKeypointSeedProvider(k)});
   const std::vector<SeedStudyRun> runs = RunSeedStudy(seq, providers, o);
-  ASSERT_EQ(runs.size(), 3u);
+  ASSERT_EQ(runs.size(), 5u);  // unseeded, then each provider and its seeds alone
   for (const SeedStudyRun& r : runs) {
     std::printf(
         "%-10s %6.0f seeds/frame (%.1f%% of the pixels): RMSE %.3f m, Abs Rel %.4f, completeness "
@@ -169,14 +169,18 @@ TEST(KittiSeeds, SeededRunsReduceTheRmseAtHalfResolution) {
   }
   const SeedStudyRun& none = runs[0];
   const SeedStudyRun& lidar = runs[1];
-  const SeedStudyRun& keypoints = runs[2];
+  const SeedStudyRun& keypoints = runs[3];
   EXPECT_EQ(none.provider, "none");
+  EXPECT_EQ(keypoints.provider, "keypoints");
+  EXPECT_EQ(keypoints.method, "patchmatch");
   // All runs are scored on the same held-out pixels.
   EXPECT_EQ(lidar.metrics.num_gt, none.metrics.num_gt);
   EXPECT_EQ(keypoints.metrics.num_gt, none.metrics.num_gt);
   EXPECT_GT(none.metrics.num_gt, 4 * 2000u);
   // LiDAR seeds (half of the scan's pixels, ~57 % of the image seeded) hold the road where
-  // photo-consistency lets wrong planes spread: measured RMSE 10.6 -> 9.1 m, Abs Rel 0.21 -> 0.14.
+  // photo-consistency lets wrong planes spread. Without geometric passes no PatchMatch pixel is
+  // verified, so the result is the seeds (seed_fallback_views): measured RMSE 11.06 -> 2.36 m,
+  // Abs Rel 0.218 -> 0.035 (2026-12-21; before the seed fallback 9.1 m and 0.14).
   EXPECT_LT(lidar.metrics.rmse, 0.95 * none.metrics.rmse);
   EXPECT_LT(lidar.metrics.abs_rel, 0.8 * none.metrics.abs_rel);
   // COLMAP keypoints sit on texture, where unseeded PatchMatch already converges: they change

@@ -98,6 +98,18 @@ std::vector<NumberedFile> SelectRange(const std::vector<NumberedFile>& files, in
   return selected;
 }
 
+void CheckSameImageSize(const std::vector<Frame>& frames, const std::string& image_dir) {
+  if (frames.empty()) return;
+  const PinholeCamera& first = frames[0].camera;
+  for (const Frame& f : frames) {
+    if (f.camera.width == first.width && f.camera.height == first.height) continue;
+    throw InputError(JoinPath(image_dir, f.name),
+                     StrCat("is ", f.camera.width, "x", f.camera.height, ", but ", frames[0].name,
+                            " of the same camera is ", first.width, "x", first.height,
+                            " (one calibration serves every image)"));
+  }
+}
+
 void LoadImageInto(const std::string& path, bool load_image, bool grey, Frame* frame, int* width,
                    int* height) {
   if (load_image) {

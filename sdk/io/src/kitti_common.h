@@ -49,6 +49,10 @@ std::vector<NumberedFile> SelectRange(const std::vector<NumberedFile>& files, in
 void LoadImageInto(const std::string& path, bool load_image, bool grey, Frame* frame, int* width,
                    int* height);
 
+// Every frame's image has the size of the first one (one camera, one calibration; its size comes
+// from the images): else InputError naming the image (image_dir/<frame name>) and both sizes.
+void CheckSameImageSize(const std::vector<Frame>& frames, const std::string& image_dir);
+
 // The mask of image `name` in mask_dir: <name>.png (COLMAP's naming) if present, else <name>.
 // Throws InputError if neither exists or the size differs.
 ImageU8 LoadMaskFor(const std::string& mask_dir, const std::string& name, int width, int height);

@@ -299,6 +299,8 @@ Sequence ReadKittiOdometry(const std::string& dir, const KittiOdometryOptions& o
       seq.scans[i] = ReadVelodyneBin(JoinPath(velodyne_dir, stem + ".bin"));
     }
   });
+  internal::CheckSameImageSize(seq.frames, image_dir);
+  internal::CheckSameImageSize(seq.right_frames, right_dir);
   seq.T_camera_lidar = Translation(calib.Offset(cam)) * calib.T_cam0_velo;
   seq.has_lidar_extrinsic = calib.has_T_cam0_velo;
   return seq;

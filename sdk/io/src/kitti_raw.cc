@@ -293,6 +293,8 @@ Sequence ReadKittiRaw(const std::string& drive_dir, const KittiRawOptions& optio
       seq.scans[i] = ReadVelodyneBin(JoinPath(drive_dir, "velodyne_points/data/" + stem + ".bin"));
     }
   });
+  internal::CheckSameImageSize(seq.frames, JoinPath(image_dir, "data"));
+  internal::CheckSameImageSize(seq.right_frames, JoinPath(right_dir, "data"));
   seq.T_camera_lidar = calib.T_camk_velo(cam);
   seq.has_lidar_extrinsic = true;
   return seq;

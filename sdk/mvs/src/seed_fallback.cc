@@ -19,8 +19,8 @@ size_t ApplySeedFallback(const SeedMap& seeds, const SeedFallbackParams& params,
         ++taken;
         continue;
       }
-      const int views =
-          consistent_views != nullptr ? (*consistent_views)(x, y) : params.min_consistent_views;
+      // Without counts (no geometric pass) a result that must be verified cannot be.
+      const int views = consistent_views != nullptr ? (*consistent_views)(x, y) : 0;
       const bool reliable =
           maps->cost(x, y) < params.max_cost && views >= params.min_consistent_views;
       const float f = seeds.fallback(x, y);

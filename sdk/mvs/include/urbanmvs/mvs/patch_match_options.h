@@ -87,7 +87,8 @@ struct PatchMatchOptions {
   // seed providers fill): at the end the seed planes stay, and between them a pixel keeps
   // PatchMatch's depth only where its cost is below seed_fallback_cost and at least
   // seed_fallback_views source views agree with it (fusion's check: reprojection < 2 px, depth
-  // within 1 %; counted only after geometric passes); elsewhere it takes the seeds'
+  // within 1 %; counted after the geometric passes: without them no result is verified and
+  // seed_fallback_views > 0 keeps the seeds everywhere); elsewhere it takes the seeds'
   // interpolation. seed_fallback_cost 0 = off (the seeds only guide PatchMatch, the paper), in
   // [0, 2]; seed_fallback_views in [0, num_sources]. Chosen on KITTI raw drive 0013 and confirmed
   // on odometry 04 (docs/BENCHMARKS.md).
