@@ -11,6 +11,7 @@
 #include "io_test_util.h"
 #include "test_data.h"
 #include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
 #include "urbanmvs/io/image_io.h"
 
 namespace urbanmvs::io {
