@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "args.h"
+#include "benchmark_main.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/timer.h"
@@ -286,13 +287,5 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const cli::UsageError& e) {
-    std::cerr << "fusion_map_benchmark: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "fusion_map_benchmark: " << e.what() << "\n";
-    return 1;
-  }
+  return urbanmvs::benchmarks::BenchmarkMain("fusion_map_benchmark", Run, argc, argv);
 }

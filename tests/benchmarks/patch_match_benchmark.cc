@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "args.h"
+#include "benchmark_main.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/eval/depth_preview.h"
@@ -209,13 +210,5 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const cli::UsageError& e) {
-    std::cerr << "patch_match_benchmark: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "patch_match_benchmark: error: " << e.what() << "\n";
-    return 1;
-  }
+  return urbanmvs::benchmarks::BenchmarkMain("patch_match_benchmark", Run, argc, argv);
 }

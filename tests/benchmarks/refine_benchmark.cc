@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "args.h"
+#include "benchmark_main.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/gpu/device.h"
@@ -403,13 +404,5 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const cli::UsageError& e) {
-    std::cerr << "refine_benchmark: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "refine_benchmark: error: " << e.what() << "\n";
-    return 1;
-  }
+  return urbanmvs::benchmarks::BenchmarkMain("refine_benchmark", Run, argc, argv);
 }

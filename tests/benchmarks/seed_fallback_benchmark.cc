@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "args.h"
+#include "benchmark_main.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/eval/consistency_filter.h"
 #include "urbanmvs/eval/depth_metrics.h"
@@ -203,13 +204,5 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const cli::UsageError& e) {
-    std::cerr << "seed_fallback_benchmark: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "seed_fallback_benchmark: error: " << e.what() << "\n";
-    return 1;
-  }
+  return urbanmvs::benchmarks::BenchmarkMain("seed_fallback_benchmark", Run, argc, argv);
 }
