@@ -203,6 +203,12 @@ int RunSeedStudy(int argc, char** argv) {
   for (const std::string& name : names) {
     if (name == "none")
       throw UsageError("--providers: 'none' is the count-0 run; list seeded providers only");
+    // A name typed on the command line is the command line's error, not the config's.
+    const auto& known = sensors::SeedProviders();
+    if (std::none_of(known.begin(), known.end(), [&](const auto& e) { return name == e.name; })) {
+      throw UsageError("--providers: unknown seed provider '" + name + "' (known: " +
+                       sensors::SeedProviderNames() + ")");
+    }
     needs_right |= name == "stereo";
     if (name == "keypoints") {
       sensors::KeypointSeedOptions k;

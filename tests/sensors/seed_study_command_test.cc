@@ -104,12 +104,16 @@ TEST(SeedStudyCommand, UsageAndInputErrors) {
   EXPECT_THROW(SeedStudy({f.street, "--providers", "none"}), cli::UsageError);
   EXPECT_THROW(SeedStudy({f.street, "--seed-fraction", "1.5"}), cli::UsageError);
   EXPECT_THROW(SeedStudy({f.street, "--typo", "1"}), cli::UsageError);
+  // An unknown provider on the command line is a usage error naming the flag, not the config file
+  // (it used to blame the config).
   try {
-    SeedStudy({f.street, "--providers", "radar"});
+    SeedStudy({f.street, "--config", f.config, "--providers", "lidar,radar"});
     ADD_FAILURE() << "unknown provider accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown seed provider 'radar'"), std::string::npos)
+  } catch (const cli::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--providers: unknown seed provider 'radar'"),
+              std::string::npos)
         << e.what();
+    EXPECT_EQ(std::string(e.what()).find(f.config), std::string::npos) << e.what();
   }
   const std::string missing = urbanmvs::testing::TempDir("seed_study_missing") + "/nothing";
   EXPECT_THROW(SeedStudy({missing, "--providers", "lidar"}), InputError);
