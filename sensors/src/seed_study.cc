@@ -104,7 +104,7 @@ StudyData SplitSequence(const Sequence& sequence, const SeedStudyOptions& option
   return d;
 }
 
-// The PatchMatch run with one provider setting and, when asked, the run of its seeds alone.
+// The PatchMatch run with one provider setting and, for a seeded run, the run of its seeds alone.
 std::vector<SeedStudyRun> RunOne(const StudyData& data, SeedProvider* provider,
                                  const std::string& name, int count, double noise,
                                  const SeedStudyOptions& options, int index, int total) {
