@@ -76,7 +76,8 @@ std::pair<int, int> Args::GetRange(const std::string& name, std::pair<int, int> 
     errno = 0;
     const long x = std::strtol(s.c_str(), &end, 10);
     if (s.empty() || *end != '\0' || x < 0) {
-      throw UsageError("--" + name + ": expected A:B, A: or A with frame numbers >= 0, got '" + v + "'");
+      throw UsageError("--" + name + ": expected A:B, A: or A with frame numbers >= 0, got '" + v +
+                       "'");
     }
     if (errno == ERANGE || x > std::numeric_limits<int>::max())
       throw UsageError("--" + name + ": frame number out of range in '" + v + "'");

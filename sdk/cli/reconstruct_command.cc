@@ -48,8 +48,8 @@ const char kUsage[] =
     "  --backend B       cpu or cuda, for PatchMatch and the refiner (overrides the config)\n"
     "  --seeds P         seed provider (overrides seeds.provider): ";
 
-// What a map folder was made from (its run.txt): a resumed run must read the same frames, or the map
-// would claim frames it never fused, or fuse some twice.
+// What a map folder was made from (its run.txt): a resumed run must read the same frames, or the
+// map would claim frames it never fused, or fuse some twice.
 constexpr const char* kRunFile = "run.txt";
 
 std::string RunIdentity(const std::string& source, const Sequence& sequence) {
@@ -71,10 +71,10 @@ void CheckResumedRun(const fs::path& out, const std::string& identity) {
     for (char& c : text) c = c == '\n' ? ';' : c;
     return text;
   };
-  throw InputError(path.string(),
-                   StrCat("the map was made from ", one_line(made), " this run reads ",
-                          one_line(identity),
-                          " --resume continues the same dataset and --frames (nothing changed)"));
+  throw InputError(
+      path.string(),
+      StrCat("the map was made from ", one_line(made), " this run reads ", one_line(identity),
+             " --resume continues the same dataset and --frames (nothing changed)"));
 }
 
 }  // namespace

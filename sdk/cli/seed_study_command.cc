@@ -124,9 +124,8 @@ std::string RunTable(const std::vector<sensors::SeedStudyRun>& runs) {
   char line[360];
   for (const sensors::SeedStudyRun& r : runs) {
     const bool split = r.method == "patchmatch" && r.provider != "none";
-    std::snprintf(line, sizeof(line),
-                  "%-18s %-10s %7s %7.2f %12.0f %8.2f %7.3f %7.4f %6.3f %7d   ", r.provider.c_str(),
-                  r.method == "seeds_only" ? "seeds only" : "patchmatch",
+    std::snprintf(line, sizeof(line), "%-18s %-10s %7s %7.2f %12.0f %8.2f %7.3f %7.4f %6.3f %7d   ",
+                  r.provider.c_str(), r.method == "seeds_only" ? "seeds only" : "patchmatch",
                   r.requested_count < 0 ? "all" : std::to_string(r.requested_count).c_str(),
                   r.noise_percent, r.mean_samples, 100 * r.mean_seeded_fraction, r.metrics.rmse,
                   r.metrics.abs_rel, r.metrics.completeness, r.frames);
@@ -206,8 +205,8 @@ int RunSeedStudy(int argc, char** argv) {
     // A name typed on the command line is the command line's error, not the config's.
     const auto& known = sensors::SeedProviders();
     if (std::none_of(known.begin(), known.end(), [&](const auto& e) { return name == e.name; })) {
-      throw UsageError("--providers: unknown seed provider '" + name + "' (known: " +
-                       sensors::SeedProviderNames() + ")");
+      throw UsageError("--providers: unknown seed provider '" + name +
+                       "' (known: " + sensors::SeedProviderNames() + ")");
     }
     needs_right |= name == "stereo";
     if (name == "keypoints") {

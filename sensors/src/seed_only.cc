@@ -64,10 +64,9 @@ ImageF InterpolateSamples(const SparseDepth& samples, const PinholeCamera& camer
   ImageF out = nearest;
   for (const auto& t : DelaunayTriangulation(pixels)) {
     internal::ForEachPixelInTriangle(
-        pixels[t[0]].cast<double>(), pixels[t[1]].cast<double>(), pixels[t[2]].cast<double>(), w,
-        h, [&](int x, int y, double l0, double l1, double l2) {
-          out(x, y) =
-              static_cast<float>(l0 * depths[t[0]] + l1 * depths[t[1]] + l2 * depths[t[2]]);
+        pixels[t[0]].cast<double>(), pixels[t[1]].cast<double>(), pixels[t[2]].cast<double>(), w, h,
+        [&](int x, int y, double l0, double l1, double l2) {
+          out(x, y) = static_cast<float>(l0 * depths[t[0]] + l1 * depths[t[1]] + l2 * depths[t[2]]);
         });
   }
   return out;

@@ -133,8 +133,8 @@ void DrawPanel(cv::Mat& img, cv::Rect area, const std::string& title,
     const cv::Scalar& color = kColors[s.color % 8];
     std::vector<cv::Point2d> pts;
     // PatchMatch's curves start at the unseeded run; the seeds alone have no count-0 point.
-    const bool from_baseline = baseline != nullptr && s.method != "seeds_only" &&
-                               std::isfinite(metric(*baseline));
+    const bool from_baseline =
+        baseline != nullptr && s.method != "seeds_only" && std::isfinite(metric(*baseline));
     if (from_baseline) pts.emplace_back(px(0), py(metric(*baseline)));
     for (const auto& p : s.points) {
       if (std::isfinite(metric(*p.second))) pts.emplace_back(px(p.first), py(metric(*p.second)));

@@ -86,19 +86,20 @@ SeedMap TriangulateSamples(const SparseDepth& samples, const PinholeCamera& came
 
     // Rasterize: barycentric coordinates of pixel centres in the triangle's image footprint; a
     // pixel on a shared edge goes to the first triangle.
-    internal::ForEachPixelInTriangle(
-        pixels[t[0]].cast<double>(), pixels[t[1]].cast<double>(), pixels[t[2]].cast<double>(), w,
-        h, [&](int x, int y, double, double, double) {
-          if (map.valid(x, y)) return;
-          const Eigen::Vector3d ray = camera.Unproject(x, y, 1.0);
-          const double z = nA / n.dot(ray);
-          if (!(z > 0) || !std::isfinite(z)) return;
-          map.depth(x, y) = static_cast<float>(z);
-          for (int k = 0; k < 3; ++k) map.normal(x, y, k) = static_cast<float>(n[k]);
-          map.confidence(x, y) = conf;
-          map.valid(x, y) = 1;
-          ++s.num_seeded_pixels;
-        });
+    internal::ForEachPixelInTriangle(pixels[t[0]].cast<double>(), pixels[t[1]].cast<double>(),
+                                     pixels[t[2]].cast<double>(), w, h,
+                                     [&](int x, int y, double, double, double) {
+                                       if (map.valid(x, y)) return;
+                                       const Eigen::Vector3d ray = camera.Unproject(x, y, 1.0);
+                                       const double z = nA / n.dot(ray);
+                                       if (!(z > 0) || !std::isfinite(z)) return;
+                                       map.depth(x, y) = static_cast<float>(z);
+                                       for (int k = 0; k < 3; ++k)
+                                         map.normal(x, y, k) = static_cast<float>(n[k]);
+                                       map.confidence(x, y) = conf;
+                                       map.valid(x, y) = 1;
+                                       ++s.num_seeded_pixels;
+                                     });
   }
   if (stats != nullptr) *stats = s;
   return map;

@@ -14,8 +14,7 @@ namespace urbanmvs::sensors::internal {
 template <class Visit>
 void ForEachPixelInTriangle(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                             const Eigen::Vector2d& p2, int width, int height, Visit&& visit) {
-  const double area =
-      (p1.x() - p0.x()) * (p2.y() - p0.y()) - (p2.x() - p0.x()) * (p1.y() - p0.y());
+  const double area = (p1.x() - p0.x()) * (p2.y() - p0.y()) - (p2.x() - p0.x()) * (p1.y() - p0.y());
   if (area == 0) return;
   const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({p0.x(), p1.x(), p2.x()}))));
   const int x1 =

@@ -35,8 +35,8 @@ namespace {
 
 struct Variant {
   std::string name;
-  float max_cost = 0;       // 0 = PatchMatch as it is
-  int min_consistent = 0;   // multi-view consistent sources PatchMatch's depth needs to count
+  float max_cost = 0;      // 0 = PatchMatch as it is
+  int min_consistent = 0;  // multi-view consistent sources PatchMatch's depth needs to count
   bool seeds_only = false;
   eval::MetricsAccumulator all;
   double inside = 0, outside = 0;  // AbsRel sums over frames, inside / outside the seed planes
@@ -51,10 +51,10 @@ struct KeptFrame {
 };
 
 int Run(int argc, char** argv) {
-  cli::Args args(argc, argv,
-                 {"config", "backend", "frames", "downscale", "seed-fraction", "count", "json",
-                  "provider"},
-                 {"quiet"});
+  cli::Args args(
+      argc, argv,
+      {"config", "backend", "frames", "downscale", "seed-fraction", "count", "json", "provider"},
+      {"quiet"});
   if (args.Help() || args.Positional().size() != 1) {
     std::cout << "usage: seed_fallback_benchmark DATASET [--config FILE] [--backend cpu|cuda]\n"
                  "  [--frames A:B] [--downscale N] [--seed-fraction F] [--count N|all]\n"
@@ -114,8 +114,8 @@ int Run(int argc, char** argv) {
     for (int d : {-2, -1, 1, 2}) {
       const auto it = kept.find(i + d);
       if (it == kept.end()) continue;
-      sources.push_back({&it->second.maps.depth, seq.frames[i + d].camera,
-                         seq.frames[i + d].T_world_camera});
+      sources.push_back(
+          {&it->second.maps.depth, seq.frames[i + d].camera, seq.frames[i + d].T_world_camera});
     }
     ImageU8 n;
     eval::FilterConsistentDepth(ref, sources, {}, &n);
@@ -173,17 +173,19 @@ int Run(int argc, char** argv) {
   const std::string device = study.patch_match.backend == mvs::Backend::kCuda
                                  ? gpu::DeviceDescription(0)
                                  : std::string("CPU");
-  std::printf("seed fallback: %s, %d frames of %dx%d, %s seeds (fraction %.2f, count %s, %.0f per "
-              "frame), %s\n",
-              path.c_str(), seq.size(), seq.frames[0].camera.width, seq.frames[0].camera.height,
-              provider.c_str(), study.seed_fraction, count.c_str(), runs.back().mean_samples,
-              device.c_str());
+  std::printf(
+      "seed fallback: %s, %d frames of %dx%d, %s seeds (fraction %.2f, count %s, %.0f per "
+      "frame), %s\n",
+      path.c_str(), seq.size(), seq.frames[0].camera.width, seq.frames[0].camera.height,
+      provider.c_str(), study.seed_fraction, count.c_str(), runs.back().mean_samples,
+      device.c_str());
   std::printf("%-40s %8s %8s %8s %8s %8s\n", "variant", "AbsRel", "RMSE", "compl", "inside",
               "outside");
   std::ofstream json;
   if (args.Has("json")) json.open(args.Get("json"));
-  if (json) json << "{\"dataset\": \"" << path << "\", \"device\": \"" << device
-                 << "\", \"seed_fraction\": " << study.seed_fraction << ", \"variants\": [";
+  if (json)
+    json << "{\"dataset\": \"" << path << "\", \"device\": \"" << device
+         << "\", \"seed_fraction\": " << study.seed_fraction << ", \"variants\": [";
   bool first = true;
   for (const Variant& v : variants) {
     const eval::DepthMetrics m = v.all.Mean();
@@ -191,9 +193,10 @@ int Run(int argc, char** argv) {
     std::printf("%-40s %8.4f %8.3f %8.3f %8.4f %8.4f\n", v.name.c_str(), m.abs_rel, m.rmse,
                 m.completeness, in, out);
     if (json) {
-      json << (first ? "" : ",") << "\n  {\"name\": \"" << v.name << "\", \"abs_rel\": "
-           << m.abs_rel << ", \"rmse\": " << m.rmse << ", \"completeness\": " << m.completeness
-           << ", \"abs_rel_inside\": " << in << ", \"abs_rel_outside\": " << out << "}";
+      json << (first ? "" : ",") << "\n  {\"name\": \"" << v.name
+           << "\", \"abs_rel\": " << m.abs_rel << ", \"rmse\": " << m.rmse
+           << ", \"completeness\": " << m.completeness << ", \"abs_rel_inside\": " << in
+           << ", \"abs_rel_outside\": " << out << "}";
       first = false;
     }
   }

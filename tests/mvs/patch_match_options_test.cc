@@ -24,28 +24,30 @@ TEST(PatchMatchOptions, DefaultsPassAndUnboundedOrNonFiniteValuesAreRefused) {
   std::string error;
   EXPECT_TRUE(PatchMatchOptions().Check(&error)) << error;
   constexpr float inf = std::numeric_limits<float>::infinity();
-  EXPECT_NE(ErrorOf([](PatchMatchOptions& o) { o.num_view_samples = 2000000000; })
-                .find("num_view_samples"),
+  EXPECT_NE(ErrorOf([](PatchMatchOptions& o) {
+              o.num_view_samples = 2000000000;
+            }).find("num_view_samples"),
             std::string::npos);
   EXPECT_NE(ErrorOf([](PatchMatchOptions& o) { o.max_depth = INFINITY; }).find("max_depth"),
             std::string::npos);
   EXPECT_NE(ErrorOf([](PatchMatchOptions& o) { o.min_depth = NAN; }).find("min_depth"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([](PatchMatchOptions& o) { o.num_geom_iterations = 1000000; })
-                .find("num_geom_iterations"),
+  EXPECT_NE(ErrorOf([](PatchMatchOptions& o) {
+              o.num_geom_iterations = 1000000;
+            }).find("num_geom_iterations"),
             std::string::npos);
   EXPECT_NE(ErrorOf([](PatchMatchOptions& o) { o.tau = inf; }).find("tau"), std::string::npos);
-  EXPECT_NE(ErrorOf([](PatchMatchOptions& o) { o.seed_prior_weight = inf; })
-                .find("seed_prior_weight"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([](PatchMatchOptions& o) { o.seed_prior_weight = inf; }).find("seed_prior_weight"),
+      std::string::npos);
   EXPECT_NE(ErrorOf([](PatchMatchOptions& o) { o.gpu_streams = 100000; }).find("gpu_streams"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([](PatchMatchOptions& o) { o.seed_fallback_cost = 3.f; })
-                .find("seed_fallback_cost"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf([](PatchMatchOptions& o) { o.seed_fallback_views = 5; })
-                .find("seed_fallback_views"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([](PatchMatchOptions& o) { o.seed_fallback_cost = 3.f; }).find("seed_fallback_cost"),
+      std::string::npos);
+  EXPECT_NE(
+      ErrorOf([](PatchMatchOptions& o) { o.seed_fallback_views = 5; }).find("seed_fallback_views"),
+      std::string::npos);
 }
 
 }  // namespace

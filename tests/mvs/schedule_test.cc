@@ -1,11 +1,11 @@
-// The stage scheduler runs every stage once, respects the geometric dependency on the sources' previous
-// stage, retires frames in order and keeps only a window of frames alive.
+// The stage scheduler runs every stage once, respects the geometric dependency on the sources'
+// previous stage, retires frames in order and keeps only a window of frames alive.
 #include "schedule.h"
 
 #include <algorithm>
 #include <atomic>
-#include <mutex>
 #include <chrono>
+#include <mutex>
 #include <set>
 #include <thread>
 
@@ -19,7 +19,8 @@ StagePlan MakePlan(int frames, int levels, int geom) {
   plan.stages.push_back({Stage::kLoad, 0, 0, false, false});
   for (int l = levels - 1; l >= 0; --l) {
     plan.stages.push_back({Stage::kPhotometric, l, 0, geom == 0, false});
-    for (int g = 1; g <= geom; ++g) plan.stages.push_back({Stage::kGeometric, l, g, g == geom, false});
+    for (int g = 1; g <= geom; ++g)
+      plan.stages.push_back({Stage::kGeometric, l, g, g == geom, false});
   }
   for (size_t i = 0; i + 1 < plan.stages.size(); ++i) {
     plan.stages[i].publish = plan.stages[i + 1].kind == Stage::kGeometric;
@@ -140,8 +141,8 @@ TEST_P(ScheduleTest, DependenciesOrderAndWindow) {
     EXPECT_EQ(retired[f], f);
     EXPECT_EQ(done[f], stages);
   }
-  // The sliding window: with 6 geometric stages reaching 2 frames ahead, a frame needs at most ~12 frames
-  // ahead of it; the whole sequence (40) must never be alive at once.
+  // The sliding window: with 6 geometric stages reaching 2 frames ahead, a frame needs at most ~12
+  // frames ahead of it; the whole sequence (40) must never be alive at once.
   EXPECT_LE(max_live, 26u) << "frames alive at once";
   std::printf("workers %d: at most %zu frames alive, %zu publications released of %zu\n", workers,
               max_live, unpublished.size(), published.size());

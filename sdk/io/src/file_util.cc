@@ -33,7 +33,8 @@ std::string ReadFileBytes(const std::string& path, size_t max_bytes) {
     bytes.append(buffer, n);
     if (bytes.size() > max_bytes) {
       std::fclose(f);
-      throw InputError(path, StrCat("larger than ", max_bytes, " bytes: not the file expected here"));
+      throw InputError(path,
+                       StrCat("larger than ", max_bytes, " bytes: not the file expected here"));
     }
   }
   const bool failed = std::ferror(f) != 0;

@@ -24,7 +24,7 @@ using internal::Stage;
 
 constexpr float kDegToRad = 3.14159265358979f / 180.f;
 // The seed fallback's multi-view check: fusion's and BASELINES.md's mv-filter thresholds.
-constexpr float kFallbackReprojection = 2.f;   // pixels
+constexpr float kFallbackReprojection = 2.f;  // pixels
 constexpr float kFallbackRelativeDepth = 0.01f;
 
 ImageU8 BinaryMask(const ImageU8& mask) {
@@ -95,7 +95,7 @@ struct PatchMatch::Impl {
   std::vector<Frame> info;                          // cameras and poses of all frames
   std::vector<std::vector<PinholeCamera>> cameras;  // per frame, per level
   internal::StagePlan plan;
-  std::map<int, SeedMap> seeds;            // frames loaded but not yet initialized
+  std::map<int, SeedMap> seeds;  // frames loaded but not yet initialized
   // Frames loaded but not yet downloaded whose seeds have a fallback (seed_fallback_cost > 0): the
   // seed planes and the fallback at full resolution.
   std::map<int, SeedMap> fallbacks;
@@ -302,8 +302,7 @@ struct PatchMatch::Impl {
           views = backend->ConsistentViews(task, stage_index - 1, kFallbackReprojection,
                                            kFallbackRelativeDepth);
         }
-        ApplySeedFallback(fallback,
-                          {options.seed_fallback_cost, options.seed_fallback_views},
+        ApplySeedFallback(fallback, {options.seed_fallback_cost, options.seed_fallback_views},
                           &maps, views.empty() ? nullptr : &views);
       }
       std::lock_guard<std::mutex> lock(state_mutex);

@@ -45,8 +45,8 @@ bool PatchMatchOptions::Check(std::string* error) const {
                         num_photo_iterations, "must be in [1, 100]");
   URBANMVS_CHECK_OPTION(num_planar_iterations >= 0 && num_planar_iterations <= 100,
                         num_planar_iterations, "must be in [0, 100]");
-  URBANMVS_CHECK_OPTION(num_geom_iterations >= 0 && num_geom_iterations <= 100,
-                        num_geom_iterations, "must be in [0, 100]");
+  URBANMVS_CHECK_OPTION(num_geom_iterations >= 0 && num_geom_iterations <= 100, num_geom_iterations,
+                        "must be in [0, 100]");
   URBANMVS_CHECK_OPTION(geom_pass_iterations >= 1 && geom_pass_iterations <= 100,
                         geom_pass_iterations, "must be in [1, 100]");
   URBANMVS_CHECK_OPTION(std::isfinite(sigma_spatial) && sigma_spatial > 0.f, sigma_spatial,

@@ -171,17 +171,17 @@ void DepthOfPlanes(const impl::Plane* planes, float* depth, int n, cudaStream_t 
 
 void ConsistentViews(const impl::FrameView& f, float max_reprojection, float max_relative_depth,
                      uint8_t* out, cudaStream_t stream) {
-  ConsistentViewsKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0,
-                          stream>>>(f, max_reprojection, max_relative_depth, out);
+  ConsistentViewsKernel<<<PixelGrid(f.K0.width, f.K0.height), dim3(kBlockX, kBlockY), 0, stream>>>(
+      f, max_reprojection, max_relative_depth, out);
   UMVS_CUDA_CHECK_LAUNCH();
 }
 
 }  // namespace
 
 const KernelSet& UMVS_KERNEL_SET_NAME() {
-  static const KernelSet set = {Configure,      Initialize,    InitializeCost, Upsample,
-                                Update,         RestoreDetails, SupportPoints, AdoptPriors,
-                                DepthOfPlanes,  ConsistentViews};
+  static const KernelSet set = {Configure,     Initialize,     InitializeCost, Upsample,
+                                Update,        RestoreDetails, SupportPoints,  AdoptPriors,
+                                DepthOfPlanes, ConsistentViews};
   return set;
 }
 

@@ -36,7 +36,7 @@ struct SeedStudyFrame {
   const DepthNormalMaps* maps = nullptr;  // PatchMatch's result
   const SeedMap* seeds = nullptr;         // the frame's seeds (planes, fallback); null unseeded
   const ImageF* ground_truth = nullptr;
-  const ImageU8* eval_mask = nullptr;     // 0 = not scored
+  const ImageU8* eval_mask = nullptr;  // 0 = not scored
 };
 
 struct SeedStudyOptions {
@@ -83,7 +83,7 @@ void VisitFields(SeedStudyOptions& o, V& v) {
 
 // One run of the sweep: PatchMatch with the seeds, or the seeds alone.
 struct SeedStudyRun {
-  std::string provider;     // "none" for the unseeded baseline
+  std::string provider;  // "none" for the unseeded baseline
   // "patchmatch", or "seeds_only": the provider's seeds without any image
   // (SeedProvider::SeedOnlyDepth, e.g. LiDAR interpolated over its Delaunay triangles), scored on
   // the same pixels of the same frames as the PatchMatch run with the same seeds.
@@ -127,7 +127,8 @@ std::vector<SeedStudyRun> RunSeedStudy(
 // pyramid). Throws std::invalid_argument for another factor.
 Sequence DownsampleSequence(const Sequence& sequence, int factor);
 
-// CSV, one row per run, written atomically: provider,method,requested_count,noise_percent,mean_samples,
+// CSV, one row per run, written atomically:
+// provider,method,requested_count,noise_percent,mean_samples,
 // mean_seeded_fraction,abs_rel,sq_rel,rmse,rmse_log,delta1,delta2,delta3,completeness,num_gt,num_evaluated,
 // frames,seconds,abs_rel_seeded,seed_abs_rel,abs_rel_unseeded.
 std::string SeedStudyCsv(const std::vector<SeedStudyRun>& runs);

@@ -21,10 +21,10 @@ struct SeedFallbackParams {
 
 // Per pixel of `maps` (the size of `seeds`, else unchanged; `consistent_views`, if given, of the
 // same size, counts the agreeing source views, mvs's ConsistentViews; without it no result passes
-// a min_consistent_views above 0): inside a seed plane (SeedMap::valid) the seed's depth and normal; elsewhere
-// PatchMatch's result where it is reliable, else the fallback depth (PatchMatch's normal kept).
-// Fallback depth 0 = no information: the pixel keeps PatchMatch's result. Masked pixels (depth 0)
-// stay 0. Returns the number of pixels that took the seeds.
+// a min_consistent_views above 0): inside a seed plane (SeedMap::valid) the seed's depth and
+// normal; elsewhere PatchMatch's result where it is reliable, else the fallback depth (PatchMatch's
+// normal kept). Fallback depth 0 = no information: the pixel keeps PatchMatch's result. Masked
+// pixels (depth 0) stay 0. Returns the number of pixels that took the seeds.
 size_t ApplySeedFallback(const SeedMap& seeds, const SeedFallbackParams& params,
                          DepthNormalMaps* maps, const ImageU8* consistent_views = nullptr);
 
