@@ -46,10 +46,8 @@ SeedResult SeedProvider::Compute(const Sequence& sequence, int frame) const {
   result.samples =
       quality_.IsIdentity() ? std::move(raw) : ApplySeedQuality(raw, f.camera, quality_, f.index);
   result.map = Rasterize(result.samples, f);
-  if (!result.map.empty()) {
-    result.seed_only = SeedOnlyDepth(result.samples, f);
-    if (FallBackToSeeds()) result.map.fallback = result.seed_only;
-  }
+  if (!result.map.empty() && FallBackToSeeds())
+    result.map.fallback = SeedOnlyDepth(result.samples, f);
   return result;
 }
 

@@ -122,15 +122,16 @@ std::vector<SeedStudyRun> RunOne(const StudyData& data, SeedProvider* provider,
   if (provider != nullptr) {
     seed_fn = [&](int frame, const Frame&) {
       SeedResult r = provider->Compute(seq, frame);
+      // Kept for scoring, with the seeds alone also where PatchMatch does not fall back to them.
+      SeedMap kept = r.map;
+      if (!kept.empty() && kept.fallback.empty())
+        kept.fallback = provider->SeedOnlyDepth(r.samples, seq.frames[frame]);
       const double pixels =
           static_cast<double>(seq.frames[frame].camera.width) * seq.frames[frame].camera.height;
       std::lock_guard<std::mutex> lock(mutex);
       samples += static_cast<double>(r.samples.size());
       seeded += r.map.empty() ? 0.0 : static_cast<double>(r.map.NumSeeded()) / pixels;
-      if (!r.map.empty()) {
-        seed_maps[frame] = r.map;
-        seed_maps[frame].fallback = r.seed_only;  // the seeds alone, whether PatchMatch uses them
-      }
+      if (!kept.empty()) seed_maps[frame] = std::move(kept);
       return std::move(r.map);
     };
   }

@@ -109,12 +109,13 @@ TEST(SeedOnly, ComputeGivesTheSeedOnlyDepthAndTheFallbackWhereTheProviderTrustsI
   seq.frames.push_back(f);
   FixedProvider p({Sample(10, 10, 4.f), Sample(90, 10, 8.f), Sample(50, 50, 6.f)});
   const SeedResult r = p.Compute(seq, 0);
-  ASSERT_TRUE(r.seed_only.SameShape(100, 60));
-  EXPECT_FLOAT_EQ(r.seed_only(10, 10), 4.f);
-  EXPECT_FLOAT_EQ(r.seed_only(50, 59), 6.f);  // below the triangle: its nearest sample
+  const ImageF alone = p.SeedOnlyDepth(r.samples, seq.frames[0]);
+  ASSERT_TRUE(alone.SameShape(100, 60));
+  EXPECT_FLOAT_EQ(alone(10, 10), 4.f);
+  EXPECT_FLOAT_EQ(alone(50, 59), 6.f);  // below the triangle: its nearest sample
   // Inside the triangle: between the corners' depths.
-  EXPECT_GT(r.seed_only(50, 20), 4.f);
-  EXPECT_LT(r.seed_only(50, 20), 8.f);
+  EXPECT_GT(alone(50, 20), 4.f);
+  EXPECT_LT(alone(50, 20), 8.f);
   // A provider that does not trust its seeds alone (the default) gives PatchMatch no fallback.
   EXPECT_TRUE(r.map.fallback.empty());
   TrustingProvider t({Sample(10, 10, 4.f), Sample(90, 10, 8.f), Sample(50, 50, 6.f)});

@@ -35,10 +35,9 @@ struct SeedResult {
   SparseDepth samples;
   size_t num_raw_samples = 0;  // before the quality controls
   // frame.camera.width x height; empty when the provider has no seeds for the frame (random init).
-  // Its `fallback` is `seed_only` where the provider trusts its seeds alone (FallBackToSeeds()).
+  // Its `fallback` is SeedOnlyDepth(samples) where the provider trusts its seeds alone
+  // (FallBackToSeeds()), else empty.
   SeedMap map;
-  // SeedOnlyDepth(samples): what the seeds give without any image (empty with the map).
-  ImageF seed_only;
 };
 
 class SeedProvider {
@@ -72,8 +71,8 @@ class SeedProvider {
   // the default is false: a few hundred keypoints interpolate worse than PatchMatch matches.
   virtual bool FallBackToSeeds() const { return false; }
 
-  // Samples -> drop masked pixels -> quality controls -> Rasterize, and SeedOnlyDepth (the map's
-  // fallback where FallBackToSeeds()). Thread-safe after Prepare().
+  // Samples -> drop masked pixels -> quality controls -> Rasterize, and SeedOnlyDepth as the map's
+  // fallback where FallBackToSeeds() (computed only then). Thread-safe after Prepare().
   SeedResult Compute(const Sequence& sequence, int frame) const;
 
   const SeedQualityOptions& quality() const { return quality_; }
