@@ -55,12 +55,16 @@ patch_match:
   upsample_sigma_range: 25.5    # intensity levels (0-255)
   upsample_radius: 2            # coarse pixels
   detail_margin: 0.1            # detail restorer: a fine hypothesis must lower the cost by this much
+  # The road plane as one more hypothesis of every pixel update: ground_height metres below the camera,
+  # normal = the camera's up axis made orthogonal to the direction of travel; it wins only where it fits
+  # the images better. 0 = off (a camera of unknown mounting height).
+  ground_height: 0.0
   # Seeds (any seed provider): Gaussian perturbation of seeded hypotheses.
   seed_depth_noise: 0.02        # relative depth sigma
   seed_normal_noise_deg: 3.0    # degrees
   seed_prior_sigma: 0.05        # seeded pixels keep a soft prior (relative depth width) at every level;
                                 # 0 = seeds only initialize the coarsest level (the paper)
-  seed_prior_weight: 4.0         # weight of the seed prior against the photometric cost (planar prior: 1)
+  seed_prior_weight: 4.0        # weight of the seed prior against the photometric cost (planar prior: 1)
   # What the result keeps of its seeds: at the end the seed planes stay, and between them a pixel keeps
   # PatchMatch's depth only where its cost is below seed_fallback_cost and at least seed_fallback_views
   # source views agree with it (fusion's check); elsewhere it takes the seeds' own depth (their Delaunay

@@ -11,6 +11,7 @@ urbanmvs_add_library(eval
     src/lidar_ground_truth.cc
     src/metrics_accumulator.cc
     src/metrics_report.cc
+    src/moving_objects.cc
     src/scan_split.cc
     src/sequence_evaluation.cc
   PUBLIC_DEPS urbanmvs::core

@@ -1,7 +1,7 @@
 # PatchMatch MVS: the shared per-pixel math (src/impl, __host__ __device__), the CPU backend (src/cpu), the
 # CUDA backend (src/cuda, built when CUDA is found), and the backend-independent schedule.
 set(mvs_sources
-  src/frame_view_builder.cc src/patch_match.cc src/patch_match_options.cc src/planar_prior.cc src/seed_fallback.cc
+  src/frame_view_builder.cc src/ground_plane.cc src/patch_match.cc src/patch_match_options.cc src/planar_prior.cc src/seed_fallback.cc
   src/schedule.cc src/source_views.cc src/cpu/cpu_backend.cc)
 if(URBANMVS_HAVE_CUDA)
   list(APPEND mvs_sources src/cuda/cuda_backend.cc src/cuda/patch_match_kernels.cu

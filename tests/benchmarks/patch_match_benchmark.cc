@@ -1,4 +1,5 @@
-// PatchMatch on KITTI odometry 04 under the BASELINES.md protocol: the full schedule (or any
+// PatchMatch on a KITTI recording (odometry 04 unless --sequence names another folder under --data,
+// odometry or raw) under the BASELINES.md protocol: the full schedule (or any
 // configured subset) over a range of frames, timed per stage, scored against the frames' own LiDAR
 // (dense and mv-filtered). Prints a table and writes JSON.
 //
@@ -20,11 +21,14 @@
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/eval/depth_preview.h"
+#include "urbanmvs/eval/lidar_ground_truth.h"
 #include "urbanmvs/eval/metrics_report.h"
+#include "urbanmvs/eval/moving_objects.h"
 #include "urbanmvs/eval/sequence_evaluation.h"
 #include "urbanmvs/gpu/device.h"
 #include "urbanmvs/io/config.h"
-#include "urbanmvs/io/kitti_odometry.h"
+#include "urbanmvs/io/dataset.h"
+#include "urbanmvs/io/image_io.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/mvs/source_views.h"
 #include "urbanmvs/refine/graph_refiner.h"
@@ -52,6 +56,10 @@ void Downscale(Sequence* seq, int times) {
       f.camera = f.camera.Downsampled();
       if (f.HasMask()) f.mask = Downsample2x(f.mask);
     }
+    for (Frame& f : seq->right_frames) {
+      f.image = Downsample2x(f.image);
+      f.camera = f.camera.Downsampled();
+    }
   }
 }
 
@@ -78,13 +86,18 @@ int Run(int argc, char** argv) {
   const std::string dir =
       (fs::path(args.Get("data", DefaultDataRoot())) / args.Get("sequence", "kitti_odometry_04"))
           .string();
-  io::KittiOdometryOptions ko;
+  io::DatasetOptions dataset;
+  if (args.Has("config")) io::Config::Load(args.Get("config")).Read("dataset", &dataset);
   const auto range = args.GetRange("frames", {0, -1});
-  ko.first_frame = range.first;
-  ko.last_frame = range.second;
-  ko.grey = true;
-  ko.load_scans = true;
-  Sequence seq = io::ReadKittiOdometry(dir, ko);
+  dataset.first_frame = range.first;
+  dataset.last_frame = range.second;
+  dataset.grey = true;
+  dataset.load_scans = true;
+  // The stereo partner where the recording has one (patch_match.stereo_source).
+  const int right = dataset.camera + 1;
+  dataset.load_right = fs::exists(fs::path(dir) / ("image_" + std::to_string(right))) ||
+                       fs::exists(fs::path(dir) / ("image_0" + std::to_string(right)));
+  Sequence seq = io::ReadDataset(dir, dataset);
   const int downscale = args.GetInt("downscale", 0);
   Downscale(&seq, downscale);
 
@@ -118,8 +131,9 @@ int Run(int argc, char** argv) {
 
   const std::string device =
       options.backend == mvs::Backend::kCuda ? gpu::DeviceDescription(0) : "CPU";
-  std::printf("PatchMatch benchmark: %s, %d frames of %dx%d, backend %s (%s)\n", dir.c_str(),
+  std::printf("PatchMatch benchmark: %s, %d frames of %dx%d%s, backend %s (%s)\n", dir.c_str(),
               seq.size(), seq.frames[0].camera.width, seq.frames[0].camera.height,
+              seq.HasRight() && options.stereo_source ? " + stereo partner" : "",
               mvs::ToString(options.backend), device.c_str());
   std::printf(
       "schedule: %d scales, N_photo %d, N_planar %d, N_geom %d, GC %s, Ref %s, K %d, depth "
@@ -155,6 +169,64 @@ int Run(int argc, char** argv) {
   const eval::SequenceEvaluation quality = eval::EvaluateSequence(seq, depth, sources);
   const eval::MetricsAccumulator& dense = quality.dense;
   const eval::MetricsAccumulator& filtered = quality.filtered;
+  // The same scores on the ground truth's moving-object pixels and on the static ones apart.
+  std::vector<ImageU8> static_masks, moving_masks;
+  double breakdown[7][2] = {};  // static pixels: {sum of relative errors, pixels}
+  size_t num_gt = 0, num_moving = 0;
+  for (int i = 0; i < seq.size(); ++i) {
+    eval::LidarDepthOptions gt_options;
+    gt_options.occlusion_window = eval::ScaledOcclusionWindow(seq.frames[i].camera.fx);
+    const ImageF gt = eval::GroundTruthFromLidar(seq.scans[i], seq.T_camera_lidar,
+                                                 seq.frames[i].camera, gt_options);
+    ImageU8 moving = eval::MovingObjectMask(seq, i, gt);
+    ImageU8 still(moving.width(), moving.height(), 1, 0);
+    for (size_t k = 0; k < moving.size(); ++k) {
+      still.data()[k] = !moving.data()[k];
+      num_gt += gt.data()[k] > 0.f;
+      num_moving += moving.data()[k];
+    }
+    // Where the error is: pixel-weighted AbsRel by ground-truth depth and by image row (thirds).
+    for (int y = 0; y < gt.height(); ++y) {
+      for (int x = 0; x < gt.width(); ++x) {
+        const float g = gt(x, y), p = depth[i](x, y);
+        if (!(g > 0.f) || !(p > 0.f) || moving(x, y)) continue;
+        const int bin = g < 10.f ? 0 : g < 20.f ? 1 : g < 40.f ? 2 : 3;
+        const int third = std::min(2, 3 * y / gt.height());
+        const double rel = std::abs(p - g) / g;
+        breakdown[bin][0] += rel;
+        breakdown[bin][1] += 1;
+        breakdown[4 + third][0] += rel;
+        breakdown[4 + third][1] += 1;
+      }
+    }
+    if (args.Has("preview")) {
+      // The error at the ground-truth pixels over the grey image: red = relative error (1 = 100 %
+      // and more), blue = moving-object pixels.
+      const ImageU8 grey = ToGrey(seq.frames[i].image);
+      ImageU8 err(gt.width(), gt.height(), 3, 0);
+      for (int y = 0; y < gt.height(); ++y) {
+        for (int x = 0; x < gt.width(); ++x) {
+          for (int c = 0; c < 3; ++c) err(x, y, c) = grey(x, y) / 3;
+          const float g = gt(x, y), p = depth[i](x, y);
+          if (!(g > 0.f)) continue;
+          const double rel = p > 0.f ? std::min(1.0, std::abs(double(p) - g) / g) : 1.0;
+          err(x, y, 0) = static_cast<uint8_t>(55 + 200 * rel);
+          err(x, y, 1) = static_cast<uint8_t>(55 * (1 - rel));
+          err(x, y, 2) = moving(x, y) ? 255 : 0;
+        }
+      }
+      const fs::path dir = args.Get("preview");
+      fs::create_directories(dir);
+      io::WritePng((dir / (fs::path(seq.frames[i].name).stem().string() + "_error.png")).string(),
+                   err);
+    }
+    static_masks.push_back(std::move(still));
+    moving_masks.push_back(std::move(moving));
+  }
+  const eval::MetricsAccumulator on_static =
+      eval::EvaluateSequence(seq, depth, sources, {}, static_masks).dense;
+  const eval::MetricsAccumulator on_moving =
+      eval::EvaluateSequence(seq, depth, sources, {}, moving_masks).dense;
   if (args.Has("preview")) {
     const fs::path p = args.Get("preview");
     fs::create_directories(p);
@@ -180,6 +252,25 @@ int Run(int argc, char** argv) {
   std::printf("%s", eval::FormatMetricsTable(dense).c_str());
   std::printf("mv-filtered (>= 2 of 4 sources, reprojection < 2 px, relative depth < 0.01):\n%s",
               eval::FormatMetricsTable(filtered).c_str());
+  std::printf("dense on static pixels:\n%s", eval::FormatMetricsTable(on_static).c_str());
+  std::printf("dense on moving-object pixels (%.2f %% of the ground truth, %d frames):\n%s",
+              num_gt ? 100.0 * num_moving / num_gt : 0.0, on_moving.NumScoredFrames(),
+              eval::FormatMetricsTable(on_moving).c_str());
+  std::printf("static pixels, AbsRel by ground-truth depth (share of pixels):");
+  const char* bins[7] = {"< 10 m",    "10-20 m",      "20-40 m",     ">= 40 m",
+                         "top third", "middle third", "bottom third"};
+  const double num_static = breakdown[0][1] + breakdown[1][1] + breakdown[2][1] + breakdown[3][1];
+  for (int b = 0; b < 7; ++b) {
+    if (b == 4) std::printf("\n  by image row:");
+    std::printf("  %s %.3f (%.0f %%)", bins[b],
+                breakdown[b][1] ? breakdown[b][0] / breakdown[b][1] : 0.0,
+                num_static ? 100.0 * breakdown[b][1] / num_static : 0.0);
+  }
+  std::printf("\n");
+  // The first frame apart: all its sources lie on one side of it.
+  const eval::DepthMetrics first = dense.frames().front().metrics;
+  std::printf("first frame (%s), dense: AbsRel %.4f, RMSE %.3f m\n",
+              dense.frames().front().name.c_str(), first.abs_rel, first.rmse);
 
   if (args.Has("json")) {
     std::ofstream out(args.Get("json"));
@@ -202,7 +293,17 @@ int Run(int argc, char** argv) {
       first = false;
     }
     out << "},\n  \"dense\": " << MetricsJson(dense)
-        << ",\n  \"mv_filtered\": " << MetricsJson(filtered) << "\n}\n";
+        << ",\n  \"mv_filtered\": " << MetricsJson(filtered)
+        << ",\n  \"dense_static\": " << MetricsJson(on_static)
+        << ",\n  \"dense_moving\": " << MetricsJson(on_moving)
+        << ",\n  \"moving_fraction\": " << (num_gt ? double(num_moving) / num_gt : 0.0)
+        << ",\n  \"dense_frames\": [";
+    for (size_t i = 0; i < dense.frames().size(); ++i) {
+      const eval::DepthMetrics& m = dense.frames()[i].metrics;
+      out << (i ? ", " : "") << "{\"name\": \"" << dense.frames()[i].name
+          << "\", \"abs_rel\": " << m.abs_rel << ", \"rmse\": " << m.rmse << "}";
+    }
+    out << "]\n}\n";
   }
   return 0;
 }

@@ -1,8 +1,8 @@
 // PatchMatch on the synthetic street against exact ground truth, stage by stage (ALGORITHM.md's
 // schedule): photometric only, + planar priors, + geometric consistency, + multi-scale, +
-// depth-normal consistency. Every number is the mean over three streets (street seed and PatchMatch
-// seed both varied), evaluated on the inner frames (the first and last frames see the road only in
-// one direction).
+// depth-normal consistency, + the ground hypothesis. Every number is the mean over three streets
+// (street seed and PatchMatch seed both varied), evaluated on the inner frames (the first and last
+// frames see the road only in one direction).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -95,13 +95,12 @@ struct Stage {
   const char* name;
   int scales, planar, geom;
   bool consistency;
+  bool ground = false;  // the ground hypothesis at the street's camera height
 };
 
-const Stage kStages[] = {{"photometric", 1, 0, 0, false},
-                         {"+planar", 1, 3, 0, false},
-                         {"+geometric", 1, 3, 2, false},
-                         {"+multi-scale", 3, 3, 2, false},
-                         {"+consistency", 3, 3, 2, true}};
+const Stage kStages[] = {{"photometric", 1, 0, 0, false}, {"+planar", 1, 3, 0, false},
+                         {"+geometric", 1, 3, 2, false},  {"+multi-scale", 3, 3, 2, false},
+                         {"+consistency", 3, 3, 2, true}, {"+ground", 3, 3, 2, true, true}};
 
 // Mean errors per stage and region over three streets (computed once, shared by the tests below).
 const std::map<std::string, std::map<Region, RegionError>>& StageErrors() {
@@ -127,6 +126,7 @@ const std::map<std::string, std::map<Region, RegionError>>& StageErrors() {
         o.num_planar_iterations = stage.planar;
         o.num_geom_iterations = stage.geom;
         o.depth_normal_consistency = stage.consistency;
+        if (stage.ground) o.ground_height = so.camera_height;
         Timer timer;
         mvs::PatchMatch pm(o);
         const auto maps = pm.Run(street.sequence);
@@ -174,6 +174,13 @@ TEST(PatchMatchSynthetic, MultiScaleAndGeometricConsistencyCutOutliers) {
             0.7 * e.at("+planar").at(Region::kPlainRoad).outliers);
   EXPECT_LT(e.at("+multi-scale").at(Region::kParallax).outliers,
             0.9 * e.at("+planar").at(Region::kParallax).outliers);
+}
+
+// The road plane from the rig fixes the plain road, where no match and no triangulated prior can.
+TEST(PatchMatchSynthetic, GroundHypothesisCutsTheErrorOnThePlainRoad) {
+  const auto& e = StageErrors();
+  EXPECT_LT(e.at("+ground").at(Region::kPlainRoad).abs_rel,
+            0.9 * e.at("+consistency").at(Region::kPlainRoad).abs_rel);
 }
 
 TEST(PatchMatchSynthetic, EveryStageImprovesOrHolds) {

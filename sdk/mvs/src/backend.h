@@ -30,6 +30,9 @@ struct LevelTask {
   hd::Intrinsics K;
   std::vector<SourceLink> sources;
   float min_depth = 0, max_depth = 0;
+  // The ground hypothesis in this frame's camera (impl::FrameView); height 0 = none.
+  hd::Vec3f ground_normal{0.f, -1.f, 0.f};
+  float ground_height = 0.f;
   impl::CostParams cost;
   uint32_t key0 = 0, key1 = 0;
 };

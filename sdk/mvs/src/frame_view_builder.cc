@@ -24,6 +24,8 @@ impl::FrameView BuildFrameView(const LevelTask& task, const FrameViewParts& part
   v.views = parts.views;
   v.priors = parts.priors;
   v.seeds = parts.seeds;
+  v.ground_normal = task.ground_normal;
+  v.ground_height = task.ground_height;
   v.min_depth = task.min_depth;
   v.max_depth = task.max_depth;
   v.cost = task.cost;

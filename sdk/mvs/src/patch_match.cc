@@ -8,6 +8,7 @@
 
 #include "backend.h"
 #include "frame_view_builder.h"
+#include "ground_plane.h"
 #include "planar_prior.h"
 #include "schedule.h"
 #include "urbanmvs/core/error.h"
@@ -94,8 +95,14 @@ struct PatchMatch::Impl {
   const FrameSource* source = nullptr;
   std::vector<Frame> info;                          // cameras and poses of all frames
   std::vector<std::vector<PinholeCamera>> cameras;  // per frame, per level
+  // The stereo partners (options.stereo_source and a source that has them): per frame, the
+  // camera per level and the pose. A partner is stored in the backend under RightKey(frame).
+  bool has_right = false;
+  std::vector<std::vector<PinholeCamera>> right_cameras;
+  std::vector<Pose> right_poses;
   internal::StagePlan plan;
-  std::map<int, SeedMap> seeds;  // frames loaded but not yet initialized
+  std::vector<hd::Vec3f> ground_normals;  // per frame (ground_height > 0)
+  std::map<int, SeedMap> seeds;           // frames loaded but not yet initialized
   // Frames loaded but not yet downloaded whose seeds have a fallback (seed_fallback_cost > 0): the
   // seed planes and the fallback at full resolution.
   std::map<int, SeedMap> fallbacks;
@@ -106,6 +113,8 @@ struct PatchMatch::Impl {
     std::lock_guard<std::mutex> lock(stats_mutex);
     stats.*field += seconds;
   }
+
+  int RightKey(int frame) const { return static_cast<int>(info.size()) + frame; }
 
   LevelTask MakeTask(int frame, int level, int worker) const {
     LevelTask t;
@@ -121,8 +130,20 @@ struct PatchMatch::Impl {
           internal::ToRigid(info[s].T_world_camera.inverse() * info[frame].T_world_camera);
       t.sources.push_back(link);
     }
+    if (has_right) {
+      if (t.sources.size() >= static_cast<size_t>(impl::kMaxSources)) t.sources.pop_back();
+      internal::SourceLink link;
+      link.frame = RightKey(frame);
+      link.K = internal::ToIntrinsics(right_cameras[frame][level]);
+      link.T_src_ref = internal::ToRigid(right_poses[frame].inverse() * info[frame].T_world_camera);
+      t.sources.push_back(link);
+    }
     t.min_depth = static_cast<float>(options.min_depth);
     t.max_depth = static_cast<float>(options.max_depth);
+    if (options.ground_height > 0.0) {
+      t.ground_normal = ground_normals[frame];
+      t.ground_height = static_cast<float>(options.ground_height);
+    }
     t.cost.sigma_spatial = options.sigma_spatial;
     t.cost.sigma_color = options.sigma_color;
     t.cost.good_threshold = options.good_threshold;
@@ -166,6 +187,7 @@ struct PatchMatch::Impl {
     std::vector<Pose> poses;
     for (const Frame& f : info) poses.push_back(f.T_world_camera);
     const auto selection = SelectSourceViews(poses, options);
+    ground_normals = internal::GroundNormals(poses, options.min_baseline);
     const int n = static_cast<int>(info.size());
     plan.sources.assign(n, {});
     plan.skipped.assign(n, false);
@@ -329,6 +351,17 @@ struct PatchMatch::Impl {
       pyramid.push_back(Downsample2x(pyramid.back()));
       if (!masks.empty()) masks.push_back(DownsampleMask(masks.back()));
     }
+    if (has_right) {
+      const Frame r = source->LoadRight(frame);
+      if (r.image.width() != r.camera.width || r.image.height() != r.camera.height) {
+        throw InputError(r.name,
+                         StrCat("right image is ", r.image.width(), "x", r.image.height(),
+                                " but its camera is ", r.camera.width, "x", r.camera.height));
+      }
+      std::vector<ImageU8> right{ToGrey(r.image)};
+      for (int l = 1; l < options.num_scales; ++l) right.push_back(Downsample2x(right.back()));
+      backend->AddFrame(RightKey(frame), std::move(right), {});
+    }
     SeedMap s;
     if (seed_fn) s = seed_fn(frame, f);
     if (!s.empty() && !s.depth.SameShape(f.image)) {
@@ -393,6 +426,20 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
     m.cameras.push_back(levels);
     m.info.push_back(std::move(f));
   }
+  m.has_right = m.options.stereo_source && frames.HasRight();
+  m.right_cameras.clear();
+  m.right_poses.clear();
+  for (int i = 0; m.has_right && i < n; ++i) {
+    const Frame r = frames.RightInfo(i);
+    std::string error;
+    if (!r.camera.Check(&error)) throw InputError(r.name, "bad right camera: " + error);
+    if (!IsValidPose(r.T_world_camera, 1e-4))
+      throw InputError(r.name, "right camera pose is not a valid rigid transform");
+    std::vector<PinholeCamera> levels{r.camera};
+    for (int l = 1; l < m.options.num_scales; ++l) levels.push_back(levels.back().Downsampled());
+    m.right_cameras.push_back(levels);
+    m.right_poses.push_back(r.T_world_camera);
+  }
   m.BuildPlan();
   m.stats.frame_seconds.assign(n, 0.0);
 
@@ -411,6 +458,7 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
       }
     }
     m.backend->RemoveFrame(frame);
+    if (m.has_right) m.backend->RemoveFrame(m.RightKey(frame));
     if (m.plan.skipped[frame]) {
       ++m.stats.skipped_frames;
     } else {

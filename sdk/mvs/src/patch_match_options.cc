@@ -80,6 +80,9 @@ bool PatchMatchOptions::Check(std::string* error) const {
                         "must be in [1, 16]");
   URBANMVS_CHECK_OPTION(std::isfinite(detail_margin) && detail_margin >= 0.f, detail_margin,
                         "must be finite and >= 0");
+  URBANMVS_CHECK_OPTION(
+      std::isfinite(ground_height) && ground_height >= 0.0 && ground_height <= 100.0, ground_height,
+      "must be 0 (off) or in (0, 100] metres");
   URBANMVS_CHECK_OPTION(std::isfinite(seed_depth_noise) && seed_depth_noise >= 0.f,
                         seed_depth_noise, "must be finite and >= 0");
   URBANMVS_CHECK_OPTION(std::isfinite(seed_normal_noise_deg) && seed_normal_noise_deg >= 0.f,

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Packs KITTI odometry 04 small enough to travel to the GPU machine (64 MiB for everything that travels):
-grey image_2 PNGs and Velodyne scans cropped to the points that project into image 2, in the same KITTI
-layout, so the same reader and protocol run there. Needs numpy and PIL (Debian: python3-numpy python3-pil).
+grey image_2 PNGs (and image_3 with --right, the stereo partner) and Velodyne scans cropped to the points
+that project into image 2, in the same KITTI layout, so the same reader and protocol run there. Needs numpy
+and PIL (Debian: python3-numpy python3-pil).
 
-  pack_kitti.py SRC_DIR DST_DIR [--frames N] [--keep-colmap]
+  pack_kitti.py SRC_DIR DST_DIR [--frames N] [--keep-colmap] [--right]
 """
 import argparse
 import os
@@ -65,8 +66,11 @@ def main():
     ap.add_argument("dst")
     ap.add_argument("--frames", type=int, default=0, help="0 = all")
     ap.add_argument("--keep-colmap", action="store_true")
+    ap.add_argument("--right", action="store_true", help="also image_3, grey")
     args = ap.parse_args()
     os.makedirs(os.path.join(args.dst, "image_2"), exist_ok=True)
+    if args.right:
+        os.makedirs(os.path.join(args.dst, "image_3"), exist_ok=True)
     os.makedirs(os.path.join(args.dst, "velodyne"), exist_ok=True)
     os.makedirs(os.path.join(args.dst, "poses"), exist_ok=True)
     shutil.copy(os.path.join(args.src, "calib.txt"), args.dst)
@@ -86,6 +90,9 @@ def main():
         stem = os.path.splitext(name)[0]
         img = Image.open(os.path.join(args.src, "image_2", name)).convert("L")
         img.save(os.path.join(args.dst, "image_2", name), optimize=True)
+        if args.right:
+            right = Image.open(os.path.join(args.src, "image_3", name)).convert("L")
+            right.save(os.path.join(args.dst, "image_3", name), optimize=True)
         w, h = img.size
         pts = np.fromfile(os.path.join(args.src, "velodyne", stem + ".bin"), dtype=np.float32).reshape(-1, 4)
         xyz1 = np.hstack([pts[:, :3], np.ones((len(pts), 1), np.float32)]).astype(np.float64)

@@ -95,6 +95,10 @@ struct FrameView {
   uint32_t* views = nullptr;
   const Plane* priors = nullptr;
   const Plane* seeds = nullptr;
+  // The ground hypothesis: the plane {X : ground_normal . X = -ground_height} (normal up, facing
+  // the camera above it); ground_height 0 = none.
+  Vec3f ground_normal{0.f, -1.f, 0.f};
+  float ground_height = 0.f;
   float min_depth = 0.f, max_depth = 0.f;
   CostParams cost;
   uint32_t key0 = 0, key1 = 0;  // random-number key: (seed, frame/level)
@@ -132,6 +136,15 @@ UMVS_HD float PlaneDepthAt(Vec3f n, float depth_q, Vec3f ray_q, Vec3f ray_p) {
   const float denom = hd::Dot(n, ray_p);
   if (denom >= -1e-6f) return 0.f;
   return depth_q * hd::Dot(n, ray_q) / denom;
+}
+
+// Depth of the ground plane along `ray`; 0 where there is no ground plane, the ray does not meet it
+// (at or above the horizon) or meets it outside the depth range.
+UMVS_HD float GroundDepth(const FrameView& f, Vec3f ray) {
+  const float denom = hd::Dot(f.ground_normal, ray);
+  if (!(f.ground_height > 0.f) || denom >= -1e-6f) return 0.f;
+  const float d = -f.ground_height / denom;
+  return DepthInRange(f, d) ? d : 0.f;
 }
 
 // Uniform in inverse depth over [min_depth, max_depth]: perspective puts most pixels near.
@@ -630,16 +643,19 @@ UMVS_HD void UpdatePixel(const FrameView& f, const PassParams& pass, int x, int 
   const Plane refine[kNumRefinements] = {MakePlane(n_rand, d_rand), MakePlane(n_pert, d_pert),
                                          MakePlane(n_pert, d_now), MakePlane(n_now, d_pert),
                                          MakePlane(n_rand, d_now)};
-  for (int j = 0; j < kNumRefinements; ++j) {
+  // The ground plane, where the pixel's ray meets it: one more hypothesis scored like the others.
+  const float d_ground = GroundDepth(f, ray);
+  const int num_tries = d_ground > 0.f ? kNumRefinements + 1 : kNumRefinements;
+  for (int j = 0; j < num_tries; ++j) {
+    const Plane h = j < kNumRefinements ? refine[j] : MakePlane(f.ground_normal, d_ground);
     float c[kViews];
-    ViewCosts<kViews>(f, ref, x, y, refine[j], c);
+    ViewCosts<kViews>(f, ref, x, y, h, c);
     const float photo = Aggregate<kViews>(f, c, weights, sum_w);
-    const float score =
-        Score<kViews>(f, pass, x, y, refine[j], photo, weights, sum_w, prior, seeded);
+    const float score = Score<kViews>(f, pass, x, y, h, photo, weights, sum_w, prior, seeded);
     if (score < best_score) {
       best_score = score;
       best_photo = photo;
-      best = refine[j];
+      best = h;
     }
   }
   f.planes[idx] = best;

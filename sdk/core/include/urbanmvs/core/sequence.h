@@ -39,6 +39,11 @@ class FrameSource {
   virtual Frame Info(int i) const = 0;
   // The whole frame, image (and mask) included. Throws InputError if the frame cannot be read.
   virtual Frame Load(int i) const = 0;
+  // The stereo partner of every frame (the rig's second camera at the same instant), if the source
+  // has one: its camera and pose, and the whole frame.
+  virtual bool HasRight() const { return false; }
+  virtual Frame RightInfo(int i) const;
+  virtual Frame LoadRight(int i) const;
 };
 
 // A FrameSource over frames already in memory (does not copy the sequence; it must outlive the source).
@@ -46,8 +51,14 @@ class SequenceFrameSource : public FrameSource {
  public:
   explicit SequenceFrameSource(const Sequence& sequence) : sequence_(sequence) {}
   int size() const override { return sequence_.size(); }
-  Frame Info(int i) const override {
-    const Frame& f = sequence_.frames[i];
+  Frame Info(int i) const override { return InfoOf(sequence_.frames[i]); }
+  Frame Load(int i) const override { return sequence_.frames[i]; }
+  bool HasRight() const override { return sequence_.HasRight(); }
+  Frame RightInfo(int i) const override { return InfoOf(sequence_.right_frames.at(i)); }
+  Frame LoadRight(int i) const override { return sequence_.right_frames.at(i); }
+
+ private:
+  static Frame InfoOf(const Frame& f) {
     Frame info;
     info.index = f.index;
     info.name = f.name;
@@ -56,9 +67,7 @@ class SequenceFrameSource : public FrameSource {
     info.T_world_camera = f.T_world_camera;
     return info;
   }
-  Frame Load(int i) const override { return sequence_.frames[i]; }
 
- private:
   const Sequence& sequence_;
 };
 

@@ -22,6 +22,12 @@ struct PatchMatchOptions {
   int num_sources = 4;         // K: source views per reference frame, 1..8
   int max_source_offset = 6;   // search sources among frames i-6 .. i+6 (temporal neighbours first)
   double min_baseline = 0.05;  // metres; closer sources are skipped (a stopped car), >= 0
+  // The stereo partner (the rig's second camera at the same instant, where the frames have one:
+  // FrameSource::HasRight, e.g. KITTI with dataset.load_right) as one more source view, scored like
+  // the temporal ones: it sees moving cars where they are and gives parallax straight ahead, where
+  // forward motion gives none. It has no depth map of its own, so the geometric terms leave it out.
+  // With num_sources = 8 it takes the place of the farthest temporal source.
+  bool stereo_source = true;
 
   // --- Search range ----------------------------------------------------------------------------
   double min_depth = 0.6;   // metres, > 0 (BASELINES.md: 0.6-96 m, ALGORITHM.md's widened 1-80 m)
@@ -69,6 +75,14 @@ struct PatchMatchOptions {
   float detail_margin = 0.1f;  // detail restorer: keep a fine hypothesis only if its cost is lower
                                // than the upsampled one's by this margin, >= 0
 
+  // --- Ground hypothesis -------------------------------------------------------------------------
+  // The road plane from the rig: a plane ground_height metres below the camera whose normal is the
+  // camera's up axis (-y) made orthogonal to the direction of travel (the trajectory runs along the
+  // road, which also corrects the camera's pitch). Every pixel update also scores that plane where
+  // the pixel's ray meets it within the depth range; it wins only where it fits the images better
+  // than the other hypotheses. 0 = off; else (0, 100] metres (KITTI's cameras: 1.65).
+  double ground_height = 0.0;
+
   // --- Seeds -------------------------------------------------------------------------------------
   float seed_depth_noise = 0.02f;     // relative Gaussian perturbation of seeded depths, >= 0
   float seed_normal_noise_deg = 3.f;  // degrees, Gaussian perturbation of seeded normals, >= 0
@@ -113,6 +127,7 @@ void VisitFields(PatchMatchOptions& o, Visitor& v) {
   v("num_sources", o.num_sources);
   v("max_source_offset", o.max_source_offset);
   v("min_baseline", o.min_baseline);
+  v("stereo_source", o.stereo_source);
   v("min_depth", o.min_depth);
   v("max_depth", o.max_depth);
   v("num_scales", o.num_scales);
@@ -138,6 +153,7 @@ void VisitFields(PatchMatchOptions& o, Visitor& v) {
   v("upsample_sigma_range", o.upsample_sigma_range);
   v("upsample_radius", o.upsample_radius);
   v("detail_margin", o.detail_margin);
+  v("ground_height", o.ground_height);
   v("seed_depth_noise", o.seed_depth_noise);
   v("seed_normal_noise_deg", o.seed_normal_noise_deg);
   v("seed_prior_sigma", o.seed_prior_sigma);
