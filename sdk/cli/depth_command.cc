@@ -73,6 +73,8 @@ int RunDepth(int argc, char** argv) {
   const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(refiner_options, options);
 
   const std::string path = args.Positional()[0];
+  // The stereo partner as a source where the recording has one.
+  if (options.stereo_source && io::HasRightCamera(path, dataset)) dataset.load_right = true;
   const Sequence sequence = io::ReadDataset(path, dataset);
   if (sequence.frames.empty()) throw InputError(path, "no frames in the requested range");
   const fs::path out = args.Get("out");

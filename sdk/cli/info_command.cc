@@ -68,9 +68,7 @@ int RunInfo(int argc, char** argv) {
   options.last_frame = last;
   options.load_images = false;
   const bool raw = options.format == io::DatasetFormat::kKittiRaw;
-  const std::string right_folder = raw ? "image_0" + std::to_string(options.camera + 1)
-                                       : "image_" + std::to_string(options.camera + 1);
-  options.load_right = HasFolder(path, right_folder);
+  options.load_right = io::HasRightCamera(path, options);
   const Sequence seq = io::ReadDataset(path, options);
   const bool has_lidar = HasFolder(path, raw ? "velodyne_points" : "velodyne");
 

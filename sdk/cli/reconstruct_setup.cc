@@ -63,6 +63,9 @@ Sequence LoadReconstructSequence(const Args& args, ReconstructSetup* setup, std:
     io::DatasetOptions options = setup->dataset;
     if (setup->provider->name() == "lidar") options.load_scans = true;
     if (setup->provider->name() == "stereo") options.load_right = true;
+    // The stereo partner as a PatchMatch source where the recording has one.
+    if (setup->patch_match.stereo_source && io::HasRightCamera(*source, options))
+      options.load_right = true;
     options.load_images = options.load_images && load_images;
     if (!load_images) options.load_scans = options.load_right = false;
     sequence = io::ReadDataset(*source, options);

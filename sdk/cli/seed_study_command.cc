@@ -245,7 +245,10 @@ int RunSeedStudy(int argc, char** argv) {
   config.CheckNoUnusedKeys(ConfigSections());
 
   dataset.load_scans = true;
-  dataset.load_right = dataset.load_right || needs_right;
+  // The stereo partner: for the stereo provider, and as a PatchMatch source where the recording
+  // has one.
+  dataset.load_right = dataset.load_right || needs_right ||
+                       (study.patch_match.stereo_source && io::HasRightCamera(path, dataset));
   Sequence sequence = io::ReadDataset(path, dataset);
   if (sequence.frames.empty()) throw InputError(path, "no frames in the requested range");
   if (downscale > 1) sequence = sensors::DownsampleSequence(sequence, downscale);

@@ -94,9 +94,7 @@ int Run(int argc, char** argv) {
   dataset.grey = true;
   dataset.load_scans = true;
   // The stereo partner where the recording has one (patch_match.stereo_source).
-  const int right = dataset.camera + 1;
-  dataset.load_right = fs::exists(fs::path(dir) / ("image_" + std::to_string(right))) ||
-                       fs::exists(fs::path(dir) / ("image_0" + std::to_string(right)));
+  dataset.load_right = io::HasRightCamera(dir, dataset);
   Sequence seq = io::ReadDataset(dir, dataset);
   const int downscale = args.GetInt("downscale", 0);
   Downscale(&seq, downscale);

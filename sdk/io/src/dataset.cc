@@ -69,6 +69,16 @@ DatasetFormat DetectDatasetFormat(const std::string& path) {
                    "2011_09_26/2011_09_26_drive_0009_sync)");
 }
 
+bool HasRightCamera(const std::string& path, const DatasetOptions& options) {
+  if (options.camera != 0 && options.camera != 2) return false;
+  const DatasetFormat format =
+      options.format == DatasetFormat::kAuto ? DetectDatasetFormat(path) : options.format;
+  const std::string k = std::to_string(options.camera + 1);
+  std::error_code ec;
+  return fs::is_directory(
+      JoinPath(path, format == DatasetFormat::kKittiRaw ? "image_0" + k : "image_" + k), ec);
+}
+
 Sequence ReadDataset(const std::string& path, const DatasetOptions& options) {
   std::string error;
   if (!options.Check(&error)) throw std::invalid_argument("DatasetOptions: " + error);

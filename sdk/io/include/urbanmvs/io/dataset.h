@@ -48,6 +48,10 @@ void VisitFields(DatasetOptions& o, V& v) {
 // The layout of `path`; throws InputError(path, ...) if it is none of the above.
 DatasetFormat DetectDatasetFormat(const std::string& path);
 
+// Whether the recording at `path` has the stereo partner of options.camera (camera + 1: KITTI
+// odometry image_<k>/, raw image_0<k>/), i.e. whether options.load_right can be set.
+bool HasRightCamera(const std::string& path, const DatasetOptions& options);
+
 // Reads the sequence at `path` (options.format, or the detected layout when kAuto). Throws
 // std::invalid_argument for bad options and InputError for bad input.
 Sequence ReadDataset(const std::string& path, const DatasetOptions& options);
