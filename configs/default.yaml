@@ -59,6 +59,7 @@ patch_match:
   # normal = the camera's up axis made orthogonal to the direction of travel; it wins only where it fits
   # the images better. 0 = off (a camera of unknown mounting height).
   ground_height: 0.0
+  ground_floor_tolerance: 0.0   # metres below the ground plane where surfaces may still lie; 0 = no floor
   # Seeds (any seed provider): Gaussian perturbation of seeded hypotheses.
   seed_depth_noise: 0.02        # relative depth sigma
   seed_normal_noise_deg: 3.0    # degrees

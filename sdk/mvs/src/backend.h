@@ -33,6 +33,7 @@ struct LevelTask {
   // The ground hypothesis in this frame's camera (impl::FrameView); height 0 = none.
   hd::Vec3f ground_normal{0.f, -1.f, 0.f};
   float ground_height = 0.f;
+  float ground_floor = 0.f;
   impl::CostParams cost;
   uint32_t key0 = 0, key1 = 0;
 };

@@ -26,6 +26,7 @@ impl::FrameView BuildFrameView(const LevelTask& task, const FrameViewParts& part
   v.seeds = parts.seeds;
   v.ground_normal = task.ground_normal;
   v.ground_height = task.ground_height;
+  v.ground_floor = task.ground_floor;
   v.min_depth = task.min_depth;
   v.max_depth = task.max_depth;
   v.cost = task.cost;

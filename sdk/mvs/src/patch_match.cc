@@ -143,6 +143,9 @@ struct PatchMatch::Impl {
     if (options.ground_height > 0.0) {
       t.ground_normal = ground_normals[frame];
       t.ground_height = static_cast<float>(options.ground_height);
+      if (options.ground_floor_tolerance > 0.0) {
+        t.ground_floor = static_cast<float>(options.ground_height + options.ground_floor_tolerance);
+      }
     }
     t.cost.sigma_spatial = options.sigma_spatial;
     t.cost.sigma_color = options.sigma_color;

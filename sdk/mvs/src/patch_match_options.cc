@@ -83,6 +83,9 @@ bool PatchMatchOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION(
       std::isfinite(ground_height) && ground_height >= 0.0 && ground_height <= 100.0, ground_height,
       "must be 0 (off) or in (0, 100] metres");
+  URBANMVS_CHECK_OPTION(std::isfinite(ground_floor_tolerance) && ground_floor_tolerance >= 0.0 &&
+                            ground_floor_tolerance <= 100.0,
+                        ground_floor_tolerance, "must be 0 (off) or in (0, 100] metres");
   URBANMVS_CHECK_OPTION(std::isfinite(seed_depth_noise) && seed_depth_noise >= 0.f,
                         seed_depth_noise, "must be finite and >= 0");
   URBANMVS_CHECK_OPTION(std::isfinite(seed_normal_noise_deg) && seed_normal_noise_deg >= 0.f,

@@ -99,6 +99,9 @@ struct FrameView {
   // the camera above it); ground_height 0 = none.
   Vec3f ground_normal{0.f, -1.f, 0.f};
   float ground_height = 0.f;
+  // No surface lies below the plane ground_floor metres under the camera (the ground plane lowered
+  // by the tolerance): hypotheses beyond it are not scored. 0 = no floor.
+  float ground_floor = 0.f;
   float min_depth = 0.f, max_depth = 0.f;
   CostParams cost;
   uint32_t key0 = 0, key1 = 0;  // random-number key: (seed, frame/level)
@@ -145,6 +148,13 @@ UMVS_HD float GroundDepth(const FrameView& f, Vec3f ray) {
   if (!(f.ground_height > 0.f) || denom >= -1e-6f) return 0.f;
   const float d = -f.ground_height / denom;
   return DepthInRange(f, d) ? d : 0.f;
+}
+
+// Whether a hypothesis of depth `depth` along `ray` stays above the floor (always without one and
+// for rays at or above the horizon).
+UMVS_HD bool AboveFloor(const FrameView& f, Vec3f ray, float depth) {
+  const float denom = hd::Dot(f.ground_normal, ray);
+  return !(f.ground_floor > 0.f) || denom >= -1e-6f || depth * denom >= -f.ground_floor;
 }
 
 // Uniform in inverse depth over [min_depth, max_depth]: perspective puts most pixels near.
@@ -358,7 +368,9 @@ UMVS_HD float ConsistencyTerm(const FrameView& f, int x, int y, const Plane& h) 
 template <int kViews, class Patch>
 UMVS_HD void ViewCosts(const FrameView& f, const Patch& ref, int x, int y, const Plane& h,
                        float* costs) {
-  const bool valid = h.depth > 0.f && DepthInRange(f, h.depth);
+  const bool valid =
+      h.depth > 0.f && DepthInRange(f, h.depth) &&
+      AboveFloor(f, hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y)), h.depth);
 #if defined(__CUDA_ARCH__)
 #pragma unroll
 #endif

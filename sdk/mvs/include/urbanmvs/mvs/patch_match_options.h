@@ -82,6 +82,12 @@ struct PatchMatchOptions {
   // the pixel's ray meets it within the depth range; it wins only where it fits the images better
   // than the other hypotheses. 0 = off; else (0, 100] metres (KITTI's cameras: 1.65).
   double ground_height = 0.0;
+  // With a ground plane, no surface lies more than this far below it (metres; 0 = no such limit,
+  // else in (0, 100]): a hypothesis whose point would be underground is not scored. A car that
+  // drives ahead at the recording car's speed has no parallax and matches best at the far end of the
+  // range; below the horizon that depth is underground, so the floor keeps it from winning. The
+  // tolerance covers what the plane misses: the camera's pitch against the road, camber, dips.
+  double ground_floor_tolerance = 0.0;
 
   // --- Seeds -------------------------------------------------------------------------------------
   float seed_depth_noise = 0.02f;     // relative Gaussian perturbation of seeded depths, >= 0
@@ -154,6 +160,7 @@ void VisitFields(PatchMatchOptions& o, Visitor& v) {
   v("upsample_radius", o.upsample_radius);
   v("detail_margin", o.detail_margin);
   v("ground_height", o.ground_height);
+  v("ground_floor_tolerance", o.ground_floor_tolerance);
   v("seed_depth_noise", o.seed_depth_noise);
   v("seed_normal_noise_deg", o.seed_normal_noise_deg);
   v("seed_prior_sigma", o.seed_prior_sigma);
