@@ -18,6 +18,12 @@ patch_match:
   # evidence (5 % of the scan as seeds, 51 frames on the GPU: the seeded AbsRel was 56 % of the unseeded
   # run's with the default weight 4, 47 % with 8; docs/BENCHMARKS.md).
   seed_prior_weight: 8.0
+  # The road plane from the rig: KITTI's cameras sit 1.65 m above the road. The plane is one more
+  # hypothesis of every pixel update, and no surface lies more than 0.5 m below it (a car that drives
+  # ahead at the recording car's speed has no parallax and would otherwise land underground).
+  # Chosen on drive 0013 and confirmed on odometry 04 (docs/BENCHMARKS.md, 2026-12-22).
+  ground_height: 1.65
+  ground_floor_tolerance: 0.5
 
 # The refiner (the paper's Ref) with a sparser graph than its defaults (20 neighbours, 60 iterations): 9.6
 # instead of 24.8 ms per frame for the three levels on the H100, dense AbsRel 0.1293 instead of 0.1283 on

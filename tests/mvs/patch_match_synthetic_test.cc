@@ -95,7 +95,7 @@ struct Stage {
   const char* name;
   int scales, planar, geom;
   bool consistency;
-  bool ground = false;  // the ground hypothesis at the street's camera height
+  bool ground = false;  // the ground hypothesis and floor at the street's camera height
 };
 
 const Stage kStages[] = {{"photometric", 1, 0, 0, false}, {"+planar", 1, 3, 0, false},
@@ -126,7 +126,10 @@ const std::map<std::string, std::map<Region, RegionError>>& StageErrors() {
         o.num_planar_iterations = stage.planar;
         o.num_geom_iterations = stage.geom;
         o.depth_normal_consistency = stage.consistency;
-        if (stage.ground) o.ground_height = so.camera_height;
+        if (stage.ground) {
+          o.ground_height = so.camera_height;
+          o.ground_floor_tolerance = 0.5;
+        }
         Timer timer;
         mvs::PatchMatch pm(o);
         const auto maps = pm.Run(street.sequence);

@@ -106,6 +106,8 @@ std::vector<SimKeypoint> DetectKeypoints(const SyntheticStreetOptions& options, 
         continue;
       }
       const double true_depth = (T_wc.inverse() * hit.point).z();
+      // The rendered surface is not the static street's (the moving car): no static point.
+      if (std::abs(true_depth - depth[k](x, y)) > 1e-3 * true_depth + 1e-3) continue;
       const uint64_t h = internal::Hash(frame_seed, 0x9e37, index);
 
       SimKeypoint kp;

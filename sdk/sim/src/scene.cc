@@ -31,6 +31,8 @@ const char* ToString(Label label) {
       return "pole";
     case Label::kSign:
       return "sign";
+    case Label::kCar:
+      return "car";
   }
   return "unknown";
 }
@@ -195,8 +197,10 @@ bool Scene::IntersectObject(const ObjectRef& ref, const Eigen::Vector3d& o,
                     : (axis == 2 ? Eigen::Vector2d(p.x(), p.y()) : Eigen::Vector2d(p.x(), p.z()));
       const bool front = axis == b.front_axis && sign == b.front_sign;
       hit->face = front ? 0 : 1;
-      hit->label =
-          front && b.front_material == Material::kWhite ? Label::kWallTextureless : Label::kFacade;
+      hit->label = b.car                                           ? Label::kCar
+                   : front && b.front_material == Material::kWhite ? Label::kWallTextureless
+                                                                   : Label::kFacade;
+      if (b.car) hit->face = 0;
       hit->kind = SurfaceHit::Kind::kBuilding;
       hit->index = ref.index;
       return true;

@@ -68,6 +68,9 @@ bool SyntheticStreetOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION(textureless_road_length >= 0 && std::isfinite(textureless_road_length),
                         textureless_road_length, "must be finite and >= 0");
   URBANMVS_CHECK_OPTION(std::isfinite(textureless_wall_z), textureless_wall_z, "must be finite");
+  URBANMVS_CHECK_OPTION(car_distance == 0.0 || (car_distance >= 3.0 && car_distance <= 100.0),
+                        car_distance, "must be 0 (no car) or in [3, 100]");
+  URBANMVS_CHECK_OPTION(car_speed >= 0.0 && car_speed <= 5.0, car_speed, "must be in [0, 5]");
 
   URBANMVS_CHECK_OPTION(lidar_num_beams >= 1 && lidar_num_beams <= 1024, lidar_num_beams,
                         "must be in [1, 1024]");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "random.h"
 #include "urbanmvs/core/error.h"
@@ -79,6 +80,27 @@ RenderOptions StreetRenderOptions(const SyntheticStreetOptions& options, int fra
   return render;
 }
 
+namespace {
+
+// The street at frame k: the static layout plus, with options.car_distance, the car in the
+// camera's lane (x = 0 at frame 0's camera; the camera's weave is not followed).
+Scene SceneAtFrame(const SyntheticStreetOptions& options, const Scene& street, int k) {
+  StreetLayout layout = street.layout();
+  Building car;
+  const double rear = options.car_distance + options.car_speed * options.frame_spacing * k;
+  car.min = Eigen::Vector3d(-0.9, layout.road_y - 1.5, rear);
+  car.max = Eigen::Vector3d(0.9, layout.road_y, rear + 4.5);
+  car.front_axis = 2;
+  car.front_sign = -1;
+  car.front_material = Material::kStone;
+  car.texture_id = 0xca7;
+  car.car = true;
+  layout.buildings.push_back(car);
+  return Scene(std::move(layout));
+}
+
+}  // namespace
+
 SyntheticStreet GenerateStreet(const SyntheticStreetOptions& options) {
   std::string error;
   if (!options.Check(&error)) throw InputError("SyntheticStreetOptions", error);
@@ -106,6 +128,9 @@ SyntheticStreet GenerateStreet(const SyntheticStreetOptions& options) {
   lidar.range_noise = options.lidar_range_noise;
 
   for (int k = 0; k < options.num_frames; ++k) {
+    std::optional<Scene> with_car;
+    if (options.car_distance > 0) with_car.emplace(SceneAtFrame(options, scene, k));
+    const Scene& scene_k = with_car ? *with_car : scene;
     Frame frame;
     frame.index = k;
     frame.name = FrameName(k);
@@ -113,7 +138,7 @@ SyntheticStreet GenerateStreet(const SyntheticStreetOptions& options) {
     frame.camera = camera;
     frame.T_world_camera = StreetPose(options, k);
     RenderedView view =
-        RenderView(scene, camera, frame.T_world_camera, StreetRenderOptions(options, k, 0));
+        RenderView(scene_k, camera, frame.T_world_camera, StreetRenderOptions(options, k, 0));
     frame.image = std::move(view.image);
     street.depth.push_back(std::move(view.depth));
     street.normal.push_back(std::move(view.normal));
@@ -123,14 +148,15 @@ SyntheticStreet GenerateStreet(const SyntheticStreetOptions& options) {
       Frame right = frame;
       right.T_world_camera = frame.T_world_camera * T_left_right;
       right.image =
-          RenderView(scene, camera, right.T_world_camera, StreetRenderOptions(options, k, 1)).image;
+          RenderView(scene_k, camera, right.T_world_camera, StreetRenderOptions(options, k, 1))
+              .image;
       sequence.right_frames.push_back(std::move(right));
     }
     if (options.render_lidar) {
       lidar.noise_seed = internal::Hash(options.seed, 0x11da, k);
       std::vector<Label> labels;
       sequence.scans.push_back(
-          SimulateLidarScan(scene, frame.T_world_camera * T_camera_lidar, lidar, &labels));
+          SimulateLidarScan(scene_k, frame.T_world_camera * T_camera_lidar, lidar, &labels));
       street.scan_labels.push_back(std::move(labels));
     }
     sequence.frames.push_back(std::move(frame));

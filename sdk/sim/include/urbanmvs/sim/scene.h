@@ -25,8 +25,9 @@ enum class Label : uint8_t {
   kWallTextureless = 4,  // the plain white facade
   kPole = 5,
   kSign = 6,
+  kCar = 7,  // the moving car (SyntheticStreetOptions::car_distance)
 };
-inline constexpr int kNumLabels = 7;
+inline constexpr int kNumLabels = 8;
 const char* ToString(Label label);
 
 // Surface appearance models (procedural textures).
@@ -50,6 +51,7 @@ struct Building {
   Material front_material = Material::kBrick;
   Eigen::Vector3f tint = Eigen::Vector3f::Ones();  // RGB factor with BT.601 luma 1
   uint32_t texture_id = 0;                         // decorrelates the textures of buildings
+  bool car = false;  // the moving car: every face labelled kCar, textured like a front
 };
 
 // A vertical cylinder standing on the road plane.

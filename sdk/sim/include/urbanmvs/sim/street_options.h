@@ -81,6 +81,13 @@ struct SyntheticStreetOptions {
   double textureless_road_length = 6.0;  // metres, >= 0
   bool textureless_wall = true;
   double textureless_wall_z = 15.0;  // metres (world z), finite
+  // A car in the camera's lane that drives ahead of it (a textured box 1.8 m wide, 1.5 m high,
+  // 4.5 m long): its rear is car_distance metres ahead of the camera at frame 0 (0 = no car,
+  // else in [3, 100]) and it covers car_speed times the camera's distance per frame (in [0, 5]; 1 =
+  // the camera's own speed: no parallax at all, the failure mode of temporal stereo). Labelled
+  // kCar. Keypoints are static points: none lies on the car.
+  double car_distance = 0.0;
+  double car_speed = 1.0;
 
   // ---- LiDAR (Velodyne HDL-64E-like) ----------------------------------------------------------
   bool render_lidar = true;
