@@ -23,6 +23,9 @@ patch_match:
   num_sources: 4                # K, 1..8
   max_source_offset: 6          # sources among frames i-6 .. i+6
   min_baseline: 0.05            # metres; closer sources are skipped (a stopped car)
+  # The stereo partner (the rig's second camera at the same instant) as one more source view where the
+  # recording has one (KITTI: image_3 / image_03); commands then read it (dataset.load_right).
+  stereo_source: true
   # Search range, metres (BASELINES.md: 0.6-96 m, the widened KITTI range 1-80 m).
   min_depth: 0.6
   max_depth: 96.0

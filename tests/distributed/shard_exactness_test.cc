@@ -26,6 +26,9 @@ mvs::PatchMatchOptions SmallSchedule() {
 Sequence Frames(const Sequence& s, int begin, int end) {
   Sequence part;
   part.frames.assign(s.frames.begin() + begin, s.frames.begin() + end);
+  // The stereo partners travel with their frames (they are source views too).
+  if (s.HasRight())
+    part.right_frames.assign(s.right_frames.begin() + begin, s.right_frames.begin() + end);
   return part;
 }
 

@@ -221,17 +221,18 @@ SeedRuns FivePercentSeeds(const Sequence& full) {
   return {runs[0], runs[1], runs[2]};
 }
 
-// KITTI odometry 04, frames 5..16 at 306 x 92. Measured (2026-12-21, kitti.yaml with the seed
-// fallback: cost 0.2, 2 views): unseeded Abs Rel 0.2015, RMSE 11.21 m; the seeds alone 0.0620,
-// 3.184 m; seeded PatchMatch 0.0591, 3.202 m. Before the fallback (the seeds only guided
-// PatchMatch) the seeded run had 0.0714, 6.07 m: worse than its seeds.
+// KITTI odometry 04, frames 5..16 at 306 x 92. Measured (2026-12-22, kitti.yaml with the seed
+// fallback: cost 0.2, 2 views, and the road plane): unseeded Abs Rel 0.1018, RMSE 7.02 m (0.2015,
+// 11.21 m before the road plane); the seeds alone 0.0620, 3.184 m; seeded PatchMatch 0.0591,
+// 3.205 m. Before the fallback (the seeds only guided PatchMatch) the seeded run had 0.0714,
+// 6.07 m: worse than its seeds.
 TEST(KittiSeeds, FivePercentLidarSeedsBeatTheirInterpolationOnTheHighway) {
   URBANMVS_REQUIRE_DATA(dir, "kitti_odometry_04");
   const SeedRuns r = FivePercentSeeds(ReadKitti(dir, 5, 16, true));
   EXPECT_EQ(r.alone.method, "seeds_only");
   EXPECT_EQ(r.alone.metrics.num_gt, r.lidar.metrics.num_gt);
   EXPECT_GT(r.lidar.mean_samples, 300);
-  EXPECT_LE(r.lidar.metrics.abs_rel, 0.5 * r.none.metrics.abs_rel);
+  EXPECT_LE(r.lidar.metrics.abs_rel, 0.7 * r.none.metrics.abs_rel);
   // The images add to the LiDAR: a lower Abs Rel than the seeds alone, the RMSE within 2 %.
   EXPECT_LT(r.lidar.metrics.abs_rel, 0.98 * r.alone.metrics.abs_rel);
   EXPECT_LT(r.lidar.metrics.rmse, 1.02 * r.alone.metrics.rmse);
@@ -241,9 +242,9 @@ TEST(KittiSeeds, FivePercentLidarSeedsBeatTheirInterpolationOnTheHighway) {
   EXPECT_EQ(r.none.abs_rel_seeded, 0.0);
 }
 
-// KITTI raw drive 0013 (city), frames 10..21 at 310 x 93. Measured (2026-12-21, same config):
-// unseeded Abs Rel 0.927, RMSE 17.6 m (quarter resolution is hard on this street); the seeds alone
-// 0.0840, 3.833 m; seeded PatchMatch 0.0821, 3.825 m. Here the images add little to the LiDAR yet
+// KITTI raw drive 0013 (city), frames 10..21 at 310 x 93. Measured (2026-12-22, same config):
+// unseeded Abs Rel 0.275, RMSE 8.03 m (0.927, 17.6 m before the road plane); the seeds alone
+// 0.0840, 3.833 m; seeded PatchMatch 0.0819, 3.815 m. Here the images add little to the LiDAR yet
 // (docs/BENCHMARKS.md): the test asserts the small gain and the seeds' accuracy inside their
 // planes.
 TEST(KittiSeeds, FivePercentLidarSeedsBeatTheirInterpolationOnACityStreet) {

@@ -1,6 +1,7 @@
 // The ground truth of the rendered frames against the analytic scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "street_fixture.h"
@@ -198,10 +199,41 @@ TEST(Geometry, EveryLabelIsSeenAndDepthsAreBounded) {
     }
   }
   for (int l = 0; l < kNumLabels; ++l) {
+    if (l == L(Label::kCar)) {
+      EXPECT_EQ(histogram[l], 0);  // no car unless asked for
+      continue;
+    }
     EXPECT_GT(histogram[l], 200) << ToString(static_cast<Label>(l));
   }
   EXPECT_LE(deepest, max_depth + 1e-3);
   EXPECT_GT(deepest, 0.8 * o.end_wall_distance);  // the end of the street is in view
+}
+
+// A car at the camera's speed stays at the same depth and place in every frame; it is in the LiDAR
+// scans and no keypoint lies on it.
+TEST(Geometry, TheCarDrivesAheadAtTheCamerasSpeed) {
+  SyntheticStreetOptions o;
+  o.width = 320;
+  o.height = 96;
+  o.num_frames = 3;
+  o.supersampling = 1;
+  o.car_distance = 10.0;
+  const SyntheticStreet street = GenerateStreet(o);
+  const PinholeCamera& camera = street.sequence.frames[0].camera;
+  // The pixel straight ahead, a little below the horizon: the car's rear.
+  const int x = static_cast<int>(camera.cx), y = static_cast<int>(camera.cy + 0.1 * camera.fy);
+  for (int k = 0; k < o.num_frames; ++k) {
+    EXPECT_EQ(street.labels[k](x, y), L(Label::kCar)) << k;
+    EXPECT_NEAR(street.depth[k](x, y), 10.0, 1e-3) << k;
+    const auto& labels = street.scan_labels[k];
+    EXPECT_NE(std::find(labels.begin(), labels.end(), Label::kCar), labels.end()) << k;
+  }
+  for (const SimKeypoint& kp : street.keypoints) {
+    const Eigen::Vector3d p = kp.true_position;
+    EXPECT_FALSE(std::abs(p.x()) < 0.95 && p.y() > street.scene.layout().road_y - 1.55 &&
+                 p.y() < street.scene.layout().road_y - 0.05 && p.z() > 9.9 && p.z() < 17.0)
+        << "a keypoint on the car";
+  }
 }
 
 TEST(Geometry, SceneRaysHitTheExpectedPrimitives) {
