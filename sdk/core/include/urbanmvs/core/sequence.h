@@ -10,9 +10,10 @@
 namespace urbanmvs {
 
 struct Sequence {
-  std::string source;        // where it was read from (a path, or "synthetic")
+  std::string source;         // where it was read from (a path, or "synthetic")
   std::vector<Frame> frames;  // the reference camera (KITTI: camera 2), in time order
-  // Optional: the second camera of a stereo rig, one per frame (KITTI: camera 3). Empty if not loaded.
+  // Optional: the second camera of a stereo rig, one per frame (KITTI: camera 3). Empty if not
+  // loaded.
   std::vector<Frame> right_frames;
   // Optional: one LiDAR scan per frame (same order as frames). Empty if not loaded.
   std::vector<LidarScan> scans;
@@ -29,8 +30,9 @@ struct Sequence {
 
 namespace urbanmvs {
 
-// Random access to the frames of a sequence, so that long recordings can be streamed: stages that keep a
-// sliding window of frames call Load() when a frame enters the window and drop it when it leaves.
+// Random access to the frames of a sequence, so that long recordings can be streamed: stages that
+// keep a sliding window of frames call Load() when a frame enters the window and drop it when it
+// leaves.
 class FrameSource {
  public:
   virtual ~FrameSource() = default;
@@ -46,7 +48,8 @@ class FrameSource {
   virtual Frame LoadRight(int i) const;
 };
 
-// A FrameSource over frames already in memory (does not copy the sequence; it must outlive the source).
+// A FrameSource over frames already in memory (does not copy the sequence; it must outlive the
+// source).
 class SequenceFrameSource : public FrameSource {
  public:
   explicit SequenceFrameSource(const Sequence& sequence) : sequence_(sequence) {}

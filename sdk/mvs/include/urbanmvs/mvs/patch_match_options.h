@@ -84,8 +84,8 @@ struct PatchMatchOptions {
   double ground_height = 0.0;
   // With a ground plane, no surface lies more than this far below it (metres; 0 = no such limit,
   // else in (0, 100]): a hypothesis whose point would be underground is not scored. A car that
-  // drives ahead at the recording car's speed has no parallax and matches best at the far end of the
-  // range; below the horizon that depth is underground, so the floor keeps it from winning. The
+  // drives ahead at the recording car's speed has no parallax and matches best at the far end of
+  // the range; below the horizon that depth is underground, so the floor keeps it from winning. The
   // tolerance covers what the plane misses: the camera's pitch against the road, camber, dips.
   double ground_floor_tolerance = 0.0;
 
