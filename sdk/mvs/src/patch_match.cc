@@ -82,6 +82,35 @@ void SeedsAtLevel(const SeedMap& seeds, int level, int width, int height, std::v
   }
 }
 
+// A frame's camera at every pyramid level, after checking its camera and pose. `what` names the
+// camera in the messages ("" for the reference camera, "right " for the stereo partner).
+std::vector<PinholeCamera> CameraLevels(const Frame& f, int num_scales, const char* what) {
+  std::string error;
+  if (!f.camera.Check(&error)) throw InputError(f.name, StrCat("bad ", what, "camera: ", error));
+  if (!IsValidPose(f.T_world_camera, 1e-4))
+    throw InputError(f.name, StrCat(what, "pose is not a valid rigid transform"));
+  const int min_size = 16 << (num_scales - 1);
+  if (f.camera.width < min_size || f.camera.height < min_size) {
+    throw InputError(f.name, StrCat(what, "image ", f.camera.width, "x", f.camera.height,
+                                    " is too small for ", num_scales, " scales"));
+  }
+  std::vector<PinholeCamera> levels{f.camera};
+  for (int l = 1; l < num_scales; ++l) levels.push_back(levels.back().Downsampled());
+  return levels;
+}
+
+// A loaded frame's grey pyramid (finest first), after checking its image against its camera.
+std::vector<ImageU8> GreyPyramid(const Frame& f, int num_scales, const char* what) {
+  if (f.image.empty()) throw InputError(f.name, StrCat(what, "frame has no image"));
+  if (f.image.width() != f.camera.width || f.image.height() != f.camera.height) {
+    throw InputError(f.name, StrCat(what, "image is ", f.image.width(), "x", f.image.height(),
+                                    " but the camera is ", f.camera.width, "x", f.camera.height));
+  }
+  std::vector<ImageU8> pyramid{ToGrey(f.image)};
+  for (int l = 1; l < num_scales; ++l) pyramid.push_back(Downsample2x(pyramid.back()));
+  return pyramid;
+}
+
 }  // namespace
 
 struct PatchMatch::Impl {
@@ -338,32 +367,17 @@ struct PatchMatch::Impl {
 
   void Load(int frame, const SeedFunction& seed_fn) {
     Frame f = source->Load(frame);
-    if (f.image.empty()) throw InputError(f.name, "frame has no image");
-    if (f.image.width() != f.camera.width || f.image.height() != f.camera.height) {
-      throw InputError(f.name, StrCat("image is ", f.image.width(), "x", f.image.height(),
-                                      " but the camera is ", f.camera.width, "x", f.camera.height));
-    }
-    std::vector<ImageU8> pyramid{ToGrey(f.image)};
+    std::vector<ImageU8> pyramid = GreyPyramid(f, options.num_scales, "");
     std::vector<ImageU8> masks;
     if (f.HasMask()) {
       if (!f.mask.SameShape(f.image))
         throw InputError(f.name, "mask size differs from the image size");
       masks.push_back(BinaryMask(f.mask));
-    }
-    for (int l = 1; l < options.num_scales; ++l) {
-      pyramid.push_back(Downsample2x(pyramid.back()));
-      if (!masks.empty()) masks.push_back(DownsampleMask(masks.back()));
+      for (int l = 1; l < options.num_scales; ++l) masks.push_back(DownsampleMask(masks.back()));
     }
     if (has_right) {
-      const Frame r = source->LoadRight(frame);
-      if (r.image.width() != r.camera.width || r.image.height() != r.camera.height) {
-        throw InputError(r.name,
-                         StrCat("right image is ", r.image.width(), "x", r.image.height(),
-                                " but its camera is ", r.camera.width, "x", r.camera.height));
-      }
-      std::vector<ImageU8> right{ToGrey(r.image)};
-      for (int l = 1; l < options.num_scales; ++l) right.push_back(Downsample2x(right.back()));
-      backend->AddFrame(RightKey(frame), std::move(right), {});
+      backend->AddFrame(RightKey(frame),
+                        GreyPyramid(source->LoadRight(frame), options.num_scales, "right "), {});
     }
     SeedMap s;
     if (seed_fn) s = seed_fn(frame, f);
@@ -413,20 +427,9 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
   m.fallbacks.clear();
   m.results.clear();
   const int n = frames.size();
-  const int min_size = 16 << (m.options.num_scales - 1);
   for (int i = 0; i < n; ++i) {
     Frame f = frames.Info(i);
-    std::string error;
-    if (!f.camera.Check(&error)) throw InputError(f.name, "bad camera: " + error);
-    if (!IsValidPose(f.T_world_camera, 1e-4))
-      throw InputError(f.name, "pose is not a valid rigid transform");
-    if (f.camera.width < min_size || f.camera.height < min_size) {
-      throw InputError(f.name, StrCat("image ", f.camera.width, "x", f.camera.height,
-                                      " is too small for ", m.options.num_scales, " scales"));
-    }
-    std::vector<PinholeCamera> levels{f.camera};
-    for (int l = 1; l < m.options.num_scales; ++l) levels.push_back(levels.back().Downsampled());
-    m.cameras.push_back(levels);
+    m.cameras.push_back(CameraLevels(f, m.options.num_scales, ""));
     m.info.push_back(std::move(f));
   }
   m.has_right = m.options.stereo_source && frames.HasRight();
@@ -434,13 +437,7 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
   m.right_poses.clear();
   for (int i = 0; m.has_right && i < n; ++i) {
     const Frame r = frames.RightInfo(i);
-    std::string error;
-    if (!r.camera.Check(&error)) throw InputError(r.name, "bad right camera: " + error);
-    if (!IsValidPose(r.T_world_camera, 1e-4))
-      throw InputError(r.name, "right camera pose is not a valid rigid transform");
-    std::vector<PinholeCamera> levels{r.camera};
-    for (int l = 1; l < m.options.num_scales; ++l) levels.push_back(levels.back().Downsampled());
-    m.right_cameras.push_back(levels);
+    m.right_cameras.push_back(CameraLevels(r, m.options.num_scales, "right "));
     m.right_poses.push_back(r.T_world_camera);
   }
   m.BuildPlan();

@@ -150,11 +150,14 @@ UMVS_HD float GroundDepth(const FrameView& f, Vec3f ray) {
   return DepthInRange(f, d) ? d : 0.f;
 }
 
-// Whether a hypothesis of depth `depth` along `ray` stays above the floor (always without one and
-// for rays at or above the horizon).
-UMVS_HD bool AboveFloor(const FrameView& f, Vec3f ray, float depth) {
+// Whether a hypothesis of depth `depth` at pixel (x, y) stays above the floor (always without one
+// and for rays at or above the horizon). The pixel's ray is computed only where there is a floor:
+// this runs for every scored hypothesis.
+UMVS_HD bool AboveFloor(const FrameView& f, int x, int y, float depth) {
+  if (!(f.ground_floor > 0.f)) return true;
+  const Vec3f ray = hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y));
   const float denom = hd::Dot(f.ground_normal, ray);
-  return !(f.ground_floor > 0.f) || denom >= -1e-6f || depth * denom >= -f.ground_floor;
+  return denom >= -1e-6f || depth * denom >= -f.ground_floor;
 }
 
 // Uniform in inverse depth over [min_depth, max_depth]: perspective puts most pixels near.
@@ -368,9 +371,7 @@ UMVS_HD float ConsistencyTerm(const FrameView& f, int x, int y, const Plane& h) 
 template <int kViews, class Patch>
 UMVS_HD void ViewCosts(const FrameView& f, const Patch& ref, int x, int y, const Plane& h,
                        float* costs) {
-  const bool valid =
-      h.depth > 0.f && DepthInRange(f, h.depth) &&
-      AboveFloor(f, hd::PixelRay(f.K0, static_cast<float>(x), static_cast<float>(y)), h.depth);
+  const bool valid = h.depth > 0.f && DepthInRange(f, h.depth) && AboveFloor(f, x, y, h.depth);
 #if defined(__CUDA_ARCH__)
 #pragma unroll
 #endif
