@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "relative_error.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/sim/synthetic_street.h"
 
@@ -27,7 +28,7 @@ double AbsRel(const std::vector<DepthNormalMaps>& maps, const sim::SyntheticStre
         const float g = gt(x, y), p = maps[f].depth(x, y);
         const bool on_car = street.labels[f](x, y) == static_cast<uint8_t>(sim::Label::kCar);
         if (!(g > 0.f) || on_car != car) continue;
-        sum += p > 0.f ? std::min(1.0, std::abs(double(p) - g) / g) : 1.0;
+        sum += testing::CappedRelativeError(p, g);
         ++n;
       }
     }

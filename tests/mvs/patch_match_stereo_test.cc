@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "relative_error.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/sim/synthetic_street.h"
 
@@ -21,7 +22,7 @@ double AbsRel(const DepthNormalMaps& maps, const ImageF& gt) {
     for (int x = 0; x < gt.width(); ++x) {
       const float g = gt(x, y), p = maps.depth(x, y);
       if (!(g > 0.f)) continue;
-      sum += p > 0.f ? std::min(1.0, std::abs(double(p) - g) / g) : 1.0;
+      sum += testing::CappedRelativeError(p, g);
       ++n;
     }
   }

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "relative_error.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/sim/synthetic_street.h"
@@ -81,7 +82,7 @@ RegionError Evaluate(const std::vector<DepthNormalMaps>& maps, const sim::Synthe
         const float g = gt(x, y);
         if (!(g > 0) || !InRegion(region, street, texture, f, x, y)) continue;
         const float p = maps[f].depth(x, y);
-        const double rel = p > 0 ? std::min(1.0, std::abs(p - g) / double(g)) : 1.0;
+        const double rel = testing::CappedRelativeError(p, g);
         sum += rel;
         out += rel > 0.1;
         ++n;
