@@ -2,9 +2,10 @@
 # configs/kitti.yaml and the refiner, as committed and with patch_match keys changed (issue 14). Data:
 # pack_kitti.py of odometry 04 and the drive 0013 copy as it is.
 #   CITY_VARIANTS  "name=key:value;key:value name2=..." (default below); "base" = kitti.yaml as it is
+#   CITY_SETS      the sets to run (default both)
 #   CITY_TESTS     0 skips mvs_cuda_test (run last)
 P="$B patch_match_benchmark --backend cuda --quiet --config configs/kitti.yaml --refine"
-SETS="kitti_odometry_04 kitti_raw_2011_09_26_drive_0013_f0-59/2011_09_26/2011_09_26_drive_0013_sync"
+SETS=${CITY_SETS:-"kitti_odometry_04 kitti_raw_2011_09_26_drive_0013_f0-59/2011_09_26/2011_09_26_drive_0013_sync"}
 for V in ${CITY_VARIANTS:-base}; do
   name=${V%%=*}
   keys=$(echo "${V#*=}" | tr ';:' ',=')
