@@ -8,6 +8,8 @@ set(URBANMVS_WITH_CUDA AUTO CACHE STRING "Build the CUDA backend: AUTO (when nvc
 set_property(CACHE URBANMVS_WITH_CUDA PROPERTY STRINGS AUTO ON OFF)
 option(URBANMVS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(URBANMVS_BUILD_EXPORT "Build the PCL-based map export (PCD/PLY through pcl_io)" ON)
+option(URBANMVS_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; instruments every target)" OFF)
+set(URBANMVS_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (see cmake/UrbanMVSSanitizers.cmake)")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,6 +46,7 @@ if(NOT URBANMVS_WITH_CUDA STREQUAL "OFF")
   endif()
 endif()
 message(STATUS "UrbanMVS: CUDA backend ${URBANMVS_HAVE_CUDA}")
+include(UrbanMVSSanitizers)
 
 # ---------------------------------------------------------------------------------------------
 # Dependencies (see README: what each one is for)
@@ -73,6 +76,9 @@ endforeach()
 if(URBANMVS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(URBANMVS_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---------------------------------------------------------------------------------------------
