@@ -39,7 +39,7 @@ inline std::string Bytes(const uint8_t* data, size_t size) {
 // model. A line of its own, so that text seeds stay readable; binary seeds use it too.
 inline constexpr const char kFileSeparator[] = "\n--urbanmvs-fuzz-next-file--\n";
 
-// A fresh folder of this process (under $TMPDIR, else /tmp), removed when the process exits.
+// A fresh folder of this process (under $TMPDIR, else /dev/shm or /tmp), removed at exit.
 const std::string& WorkDir();
 
 // WorkDir()/name, its folders created (for the library's own writers).

@@ -196,5 +196,30 @@ TEST(KittiRaw, BadInput) {
   }
 }
 
+// The three calibration files of a recording day with one S_rect_02 line replaced.
+std::string WriteRawCalib(const std::string& name, const std::string& size_line) {
+  const std::string dir = TempDir(name);
+  std::string cam = "R_rect_00: 1 0 0 0 1 0 0 0 1\n";
+  for (int k = 0; k < 4; ++k) {
+    cam += "P_rect_0" + std::to_string(k) + ": 700 0 600 0 0 700 180 0 0 0 1 0\n";
+    cam += k == 2 ? size_line + "\n" : "S_rect_0" + std::to_string(k) + ": 1242 375\n";
+  }
+  WriteBytes(dir + "/calib_cam_to_cam.txt", cam);
+  WriteBytes(dir + "/calib_velo_to_cam.txt", "R: 1 0 0 0 1 0 0 0 1\nT: 0 0 0\n");
+  WriteBytes(dir + "/calib_imu_to_velo.txt", "R: 1 0 0 0 1 0 0 0 1\nT: 0 0 0\n");
+  return dir;
+}
+
+// Found by kitti_raw_calib_fuzzer: an image size beyond int was cast to int (undefined behaviour,
+// INT_MIN on x86) instead of being refused.
+TEST(KittiRaw, CalibImageSizeOutOfRange) {
+  EXPECT_EQ(ReadKittiRawCalib(WriteRawCalib("raw_size_ok", "S_rect_02: 1242 375")).width[2], 1242);
+  for (const std::string size : {"1.242e+83 375", "1242 -375", "65537 375", "1242.5 375"}) {
+    const std::string dir = WriteRawCalib("raw_size", "S_rect_02: " + size);
+    ExpectInputError([&] { ReadKittiRawCalib(dir); }, dir + "/calib_cam_to_cam.txt",
+                     "S_rect_02: not an image size in pixels (whole numbers from 1 to 65536)");
+  }
+}
+
 }  // namespace
 }  // namespace urbanmvs::io

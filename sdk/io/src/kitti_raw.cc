@@ -24,6 +24,7 @@ namespace {
 constexpr double kEarthRadius = 6378137.0;  // metres, WGS84 equator (the devkit's value)
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRotationTolerance = 1e-3;
+constexpr double kMaxImageSide = 1 << 16;  // pixels
 
 Eigen::Matrix3d CheckedRotation(const std::vector<double>& v, const std::string& path,
                                 const std::string& key) {
@@ -190,8 +191,13 @@ KittiRawCalib ReadKittiRawCalib(const std::string& calib_dir) {
     }
     const std::string size_key = "S_rect_0" + std::to_string(k);
     const std::vector<double> s = cam.Numbers(size_key, 2);
-    if (!(s[0] >= 1 && s[1] >= 1) || s[0] != std::floor(s[0]) || s[1] != std::floor(s[1])) {
-      throw InputError(cam_path, size_key + ": not an image size in pixels");
+    // Bounded before the cast to int: the image readers' largest side (1 << 16) is far beyond it.
+    if (!(s[0] >= 1 && s[1] >= 1 && s[0] <= kMaxImageSide && s[1] <= kMaxImageSide) ||
+        s[0] != std::floor(s[0]) || s[1] != std::floor(s[1])) {
+      throw InputError(cam_path, StrCat(size_key,
+                                        ": not an image size in pixels (whole numbers "
+                                        "from 1 to ",
+                                        kMaxImageSide, "), found ", s[0], " ", s[1]));
     }
     calib.width[k] = static_cast<int>(s[0]);
     calib.height[k] = static_cast<int>(s[1]);
