@@ -10,7 +10,8 @@ function(urbanmvs_add_fuzzer name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   urbanmvs_set_warnings(${name})
-  add_test(NAME ${name}_corpus COMMAND ${name} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  add_test(NAME ${name}_corpus
+    COMMAND ${name} -runs=0 -timeout=30 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   set_tests_properties(${name}_corpus PROPERTIES LABELS fuzz TIMEOUT 300)
 endfunction()
 

@@ -119,5 +119,45 @@ TEST(PlyIo, BadInput) {
   ExpectInputError([&] { WritePly(dir + "/x.ply", inconsistent); }, dir + "/x.ply", "49 normals");
 }
 
+// Found with ply_fuzzer (each input is also in tests/fuzz/corpus/ply_fuzzer/): counts of an ASCII
+// file were not checked before allocating, an element without properties was skipped count times,
+// and NaN list lengths and colours were cast to integers.
+TEST(PlyIo, HostileCountsAndValues) {
+  const std::string dir = TempDir("ply_hostile");
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  const std::string ascii = "ply\nformat ascii 1.0\n";
+  auto expect = [&](const std::string& name, const std::string& text, const std::string& problem) {
+    WriteBytes(dir + "/" + name, text);
+    ExpectInputError([&] { ReadPly(dir + "/" + name); }, dir + "/" + name, problem);
+  };
+  expect("huge_ascii.ply", ascii + "element vertex 1000000000000\n" + xyz + "end_header\n1 2 3\n",
+         "truncated: 1000000000000 vertices of at least 6 bytes each, the file has 6 bytes");
+  expect("nan_list.ply",
+         ascii + "element face 1\nproperty list uchar int idx\nelement vertex 1\n" + xyz +
+             "end_header\nnan\n1 2 3\n",
+         "face 0: list length nan is not a count >= 0");
+  expect("negative_list.ply",
+         ascii + "element vertex 1\n" + xyz + "property list char int idx\nend_header\n1 2 3 -2\n",
+         "vertex 0: list length -2 is not a count >= 0");
+  expect("nan_colour.ply",
+         ascii + "element vertex 1\n" + xyz +
+             "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n"
+             "1 2 3 nan 0 0\n",
+         "vertex 0: colour is not a number");
+  expect("nan_normal.ply",
+         ascii + "element vertex 1\n" + xyz +
+             "property float nx\nproperty float ny\nproperty float nz\nend_header\n1 2 3 0 nan 1\n",
+         "vertex 0: normal is not finite");
+  expect("beyond_float.ply", ascii + "element vertex 1\n" + xyz + "end_header\n1 1e39 3\n",
+         "vertex 0 is not finite (1, 1e+39, 3)");
+  // 10^14 elements without properties hold no data: skipped at once, not counted through.
+  WriteBytes(
+      dir + "/empty_elements.ply",
+      ascii + "element face 100000000000000\nelement vertex 1\n" + xyz + "end_header\n1 2 3\n");
+  const PointCloud cloud = ReadPly(dir + "/empty_elements.ply");
+  ASSERT_EQ(cloud.size(), 1u);
+  EXPECT_EQ(cloud.points[0], Eigen::Vector3f(1, 2, 3));
+}
+
 }  // namespace
 }  // namespace urbanmvs::io

@@ -192,7 +192,17 @@ class DataReader {
     pos_ += n;
     return v;
   }
-  // Bytes left (binary), for checking counts before allocating.
+  // The length of a list: a whole number >= 0 (in an ASCII file any token is read as a number).
+  uint64_t NextCount(PlyType type, const char* element, uint64_t index) {
+    const double n = Next(type, element, index);
+    // Below 2^53 every whole double is exact; the data ends long before such a list does.
+    if (!(n >= 0 && n < 9007199254740992.0 && n == std::floor(n))) {
+      throw InputError(path_,
+                       StrCat(element, " ", index, ": list length ", n, " is not a count >= 0"));
+    }
+    return static_cast<uint64_t>(n);
+  }
+  // Bytes left, for checking counts before allocating.
   size_t Remaining() const { return bytes_.size() - pos_; }
 
  private:
@@ -207,12 +217,13 @@ class DataReader {
 };
 
 void SkipElement(const PlyElement& e, DataReader* reader) {
+  // Without properties an element has no data, whatever its count says.
+  if (e.properties.empty()) return;
   for (uint64_t i = 0; i < e.count; ++i) {
     for (const PlyProperty& p : e.properties) {
       if (p.is_list) {
-        const double n = reader->Next(p.count_type, e.name.c_str(), i);
-        for (int64_t k = 0; k < static_cast<int64_t>(n); ++k)
-          reader->Next(p.type, e.name.c_str(), i);
+        const uint64_t n = reader->NextCount(p.count_type, e.name.c_str(), i);
+        for (uint64_t k = 0; k < n; ++k) reader->Next(p.type, e.name.c_str(), i);
       } else {
         reader->Next(p.type, e.name.c_str(), i);
       }
@@ -280,13 +291,18 @@ PointCloud ReadPly(const std::string& path) {
     const int color[3] = {find("red"), find("green"), find("blue")};
     const bool has_normals = normal[0] >= 0 && normal[1] >= 0 && normal[2] >= 0;
     const bool has_colors = color[0] >= 0 && color[1] >= 0 && color[2] >= 0;
+    // The count is checked against the bytes left before anything is allocated. A binary vertex
+    // takes at least the sizes of its properties (a list at least its count); an ASCII one at least
+    // one character and one blank per property, except for the file's very last value.
     size_t min_bytes = 0;
-    for (const PlyProperty& p : e.properties)
-      min_bytes += p.is_list ? TypeSize(p.count_type) : TypeSize(p.type);
-    if (!header.ascii && e.count > reader.Remaining() / std::max<size_t>(1, min_bytes)) {
-      throw InputError(
-          path, StrCat("truncated: ", e.count, " vertices need at least ", e.count * min_bytes,
-                       " bytes, the file has ", reader.Remaining()));
+    for (const PlyProperty& p : e.properties) {
+      min_bytes += header.ascii ? 2 : p.is_list ? TypeSize(p.count_type) : TypeSize(p.type);
+    }
+    const size_t slack = header.ascii ? 1 : 0;
+    if (e.count > (reader.Remaining() + slack) / min_bytes) {
+      throw InputError(path,
+                       StrCat("truncated: ", e.count, " vertices of at least ", min_bytes,
+                              " bytes each, the file has ", reader.Remaining(), " bytes of data"));
     }
     PointCloud cloud;
     cloud.points.resize(e.count);
@@ -297,20 +313,30 @@ PointCloud ReadPly(const std::string& path) {
       for (size_t k = 0; k < e.properties.size(); ++k) {
         const PlyProperty& p = e.properties[k];
         if (p.is_list) {
-          const double n = reader.Next(p.count_type, "vertex", i);
-          for (int64_t j = 0; j < static_cast<int64_t>(n); ++j) reader.Next(p.type, "vertex", i);
+          const uint64_t n = reader.NextCount(p.count_type, "vertex", i);
+          for (uint64_t j = 0; j < n; ++j) reader.Next(p.type, "vertex", i);
         } else {
           values[k] = reader.Next(p.type, "vertex", i);
         }
       }
+      // Coordinates and normals are stored as float: a double beyond its range is not finite.
       for (int a = 0; a < 3; ++a) {
-        const double v = values[xyz[a]];
-        if (!std::isfinite(v)) throw InputError(path, StrCat("vertex ", i, " is not finite"));
-        cloud.points[i][a] = static_cast<float>(v);
-        if (has_normals) cloud.normals[i][a] = static_cast<float>(values[normal[a]]);
+        cloud.points[i][a] = static_cast<float>(values[xyz[a]]);
+        if (!std::isfinite(cloud.points[i][a])) {
+          throw InputError(path, StrCat("vertex ", i, " is not finite (", values[xyz[0]], ", ",
+                                        values[xyz[1]], ", ", values[xyz[2]], ")"));
+        }
+        if (has_normals) {
+          cloud.normals[i][a] = static_cast<float>(values[normal[a]]);
+          if (!std::isfinite(cloud.normals[i][a])) {
+            throw InputError(path, StrCat("vertex ", i, ": normal is not finite"));
+          }
+        }
         if (has_colors) {
           const double c =
               IsFloat(e.properties[color[a]].type) ? values[color[a]] * 255.0 : values[color[a]];
+          if (std::isnan(c))
+            throw InputError(path, StrCat("vertex ", i, ": colour is not a number"));
           cloud.colors[i][a] = static_cast<uint8_t>(std::clamp(std::round(c), 0.0, 255.0));
         }
       }
