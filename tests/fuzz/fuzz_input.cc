@@ -76,9 +76,12 @@ std::vector<std::string> SplitInput(const uint8_t* data, size_t size, size_t par
 }  // namespace urbanmvs::fuzz
 
 // libFuzzer calls this once before the first input: warnings of the readers would otherwise be
-// printed for every input, and the folder is made before the first one is written.
+// printed for every input, and the folder is made before the first one is written. Readers that
+// load frames in parallel (ReadKittiRaw) run on one thread unless URBANMVS_NUM_THREADS says
+// otherwise: threads started for every input cost most of the time of a small one.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   urbanmvs::SetLogLevel(urbanmvs::LogLevel::kSilent);
+  ::setenv("URBANMVS_NUM_THREADS", "1", 0);
   urbanmvs::fuzz::WorkDir();
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "urbanmvs/io/image_io.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <cstddef>
 #include <cstdio>
@@ -231,6 +232,44 @@ TEST(ImageIo, BadInput) {
                    "2-channel");
   ExpectInputError([&] { WritePng(dir + "/no/such/dir.png", image); }, dir + "/no/such/dir.png",
                    "cannot write");
+}
+
+// A small valid PNG whose IHDR claims width x height (its CRC made right again).
+std::string PngClaiming(const std::string& png, uint32_t width, uint32_t height) {
+  std::string bytes = png;
+  for (int i = 0; i < 4; ++i) {
+    bytes[16 + i] = static_cast<char>(width >> (24 - 8 * i));
+    bytes[20 + i] = static_cast<char>(height >> (24 - 8 * i));
+  }
+  const uint32_t crc = crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17);
+  for (int i = 0; i < 4; ++i) bytes[29 + i] = static_cast<char>(crc >> (24 - 8 * i));
+  return bytes;
+}
+
+// Found with image_fuzzer: a header of a few bytes claiming 65536 x 65536 pixels made the readers
+// allocate 12 GB (an out-of-memory kill or std::bad_alloc instead of an error naming the file).
+TEST(ImageIo, HeaderClaimingHugeImage) {
+  const std::string dir = TempDir("huge_header");
+  WritePng(dir + "/small.png", Pattern(64, 48, 3));
+  const std::string png = ReadBytes(dir + "/small.png");
+  WriteBytes(dir + "/huge.png", PngClaiming(png, 65536, 65536));
+  const std::string beyond = "image size 65536x65536 is beyond the 67108864 pixels";
+  ExpectInputError([&] { ReadImage(dir + "/huge.png"); }, dir + "/huge.png", beyond);
+  ExpectInputError([&] { ReadPng16(dir + "/huge.png"); }, dir + "/huge.png", beyond);
+  ExpectInputError([&] { ReadImageInfo(dir + "/huge.png"); }, dir + "/huge.png", beyond);
+  // Within the limit, but deflate cannot make 8000 rows of pixels out of a few hundred bytes.
+  WriteBytes(dir + "/big.png", PngClaiming(png, 8000, 8000));
+  ExpectInputError([&] { ReadImage(dir + "/big.png"); }, dir + "/big.png",
+                   "truncated: a 8000x8000 image needs at least 186054 bytes of compressed pixels");
+  std::string jpeg = EncodeJpeg(Pattern(64, 48, 3), 90);
+  const size_t sof = jpeg.find("\xFF\xC0");
+  ASSERT_NE(sof, std::string::npos);
+  for (size_t i : {sof + 5, sof + 7}) jpeg.replace(i, 2, "\xFF\xDC");  // 65500
+  WriteBytes(dir + "/huge.jpg", jpeg);
+  ExpectInputError([&] { ReadImage(dir + "/huge.jpg"); }, dir + "/huge.jpg",
+                   "corrupt JPEG: image size 65500x65500 is beyond the 67108864 pixels");
+  ExpectInputError([&] { ReadImageInfo(dir + "/huge.jpg"); }, dir + "/huge.jpg",
+                   "corrupt JPEG: image size 65500x65500");
 }
 
 TEST(ImageIo, MaskSizeAndZeroMeansIgnore) {

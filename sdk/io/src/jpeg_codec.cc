@@ -1,7 +1,8 @@
 // libjpeg reports fatal errors through error_exit, which must not return: it longjmps back here.
-// Warnings
-// ("Premature end of JPEG file", "Corrupt JPEG data") would otherwise pass silently with
-// grey-filled pixels, so any warning makes the read fail.
+// Warnings ("Premature end of JPEG file", "Corrupt JPEG data") would otherwise pass silently with
+// grey-filled pixels, so the first warning ends the read the same way (a truncated file stops at
+// its first missing row instead of being decoded to the end in grey).
+#include <algorithm>
 #include <cerrno>
 #include <csetjmp>
 #include <cstddef>
@@ -21,7 +22,6 @@ struct JpegErrorManager {
   jpeg_error_mgr manager;
   std::jmp_buf jump;
   char message[JMSG_LENGTH_MAX] = {0};
-  int warnings = 0;
 };
 
 void JpegErrorExit(j_common_ptr info) {
@@ -32,8 +32,7 @@ void JpegErrorExit(j_common_ptr info) {
 
 void JpegEmitMessage(j_common_ptr info, int level) {
   if (level >= 0) return;  // trace messages
-  auto* errors = reinterpret_cast<JpegErrorManager*>(info->err);
-  if (errors->warnings++ == 0) (*info->err->format_message)(info, errors->message);
+  JpegErrorExit(info);
 }
 
 // Decodes into out->bytes (caller-owned). Returns false with errors->message set.
@@ -55,6 +54,12 @@ bool DecodeJpegRaw(const std::string& bytes, DecodedImage* out, JpegErrorManager
     jpeg_destroy_decompress(&info);
     return false;
   }
+  // Before jpeg_start_decompress, which allocates the whole image for a progressive file.
+  if (!CheckImageSize(info.image_width, info.image_height, errors->message,
+                      sizeof(errors->message))) {
+    jpeg_destroy_decompress(&info);
+    return false;
+  }
   info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
   jpeg_start_decompress(&info);
   out->width = static_cast<int>(info.output_width);
@@ -62,14 +67,19 @@ bool DecodeJpegRaw(const std::string& bytes, DecodedImage* out, JpegErrorManager
   out->channels = info.output_components;
   out->bit_depth = 8;
   const size_t row_bytes = static_cast<size_t>(out->width) * out->channels;
-  out->bytes.resize(row_bytes * out->height);
+  const size_t total = row_bytes * out->height;
   while (info.output_scanline < info.output_height) {
+    // Grown with the rows decoded, so that a file which ends early allocates what it holds.
+    const size_t end = row_bytes * (info.output_scanline + 1);
+    if (end > out->bytes.size()) {
+      out->bytes.resize(std::min(total, std::max(end, 2 * out->bytes.size())));
+    }
     JSAMPROW row = out->bytes.data() + row_bytes * info.output_scanline;
     jpeg_read_scanlines(&info, &row, 1);
   }
   jpeg_finish_decompress(&info);
   jpeg_destroy_decompress(&info);
-  return errors->warnings == 0;
+  return true;
 }
 
 bool JpegHeaderRaw(std::FILE* file, ImageInfo* out, JpegErrorManager* errors) {
@@ -84,6 +94,11 @@ bool JpegHeaderRaw(std::FILE* file, ImageInfo* out, JpegErrorManager* errors) {
   jpeg_create_decompress(&info);
   jpeg_stdio_src(&info, file);
   jpeg_read_header(&info, TRUE);
+  if (!CheckImageSize(info.image_width, info.image_height, errors->message,
+                      sizeof(errors->message))) {
+    jpeg_destroy_decompress(&info);
+    return false;
+  }
   out->width = static_cast<int>(info.image_width);
   out->height = static_cast<int>(info.image_height);
   out->channels = info.num_components;

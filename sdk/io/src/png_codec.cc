@@ -30,6 +30,10 @@ void PngError(png_structp png, png_const_charp message) {
 
 void PngWarning(png_structp, png_const_charp) {}
 
+// Deflate expands data at most about 1032:1, so rows that would need more compressed bytes than
+// the whole file has cannot be in it.
+constexpr uint64_t kMaxDeflateRatio = 1032;
+
 void PngRead(png_structp png, png_bytep out, png_size_t n) {
   auto* context = static_cast<PngContext*>(png_get_io_ptr(png));
   if (context->offset + n > context->size) png_error(png, "file is truncated");
@@ -61,6 +65,22 @@ bool DecodePngRaw(PngContext* context, bool keep_16_bits, DecodedImage* out,
   // header.
   png_set_user_limits(png, 1 << 16, 1 << 16);
   png_read_info(png, info);
+  // Both checks come before any pixel memory is allocated.
+  const uint64_t width = png_get_image_width(png, info), height = png_get_image_height(png, info);
+  if (!CheckImageSize(width, height, context->error, sizeof(context->error))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  const uint64_t stored_bytes = height * (png_get_rowbytes(png, info) + 1);  // + filter bytes
+  if (stored_bytes / kMaxDeflateRatio > context->size) {
+    std::snprintf(context->error, sizeof(context->error),
+                  "truncated: a %llux%llu image needs at least %llu bytes of compressed pixels, "
+                  "the file has %zu",
+                  static_cast<unsigned long long>(width), static_cast<unsigned long long>(height),
+                  static_cast<unsigned long long>(stored_bytes / kMaxDeflateRatio), context->size);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   const int color_type = png_get_color_type(png, info);
   const int bit_depth = png_get_bit_depth(png, info);
   if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
@@ -131,6 +151,21 @@ uint32_t BigEndian32(const std::string& b, size_t offset) {
 
 }  // namespace
 
+bool CheckImageSize(int64_t width, int64_t height, char* problem, size_t problem_size) {
+  const long long w = width, h = height;
+  if (w < 1 || h < 1) {
+    std::snprintf(problem, problem_size, "image size %lldx%lld", w, h);
+  } else if (w > kMaxImagePixels / h) {
+    std::snprintf(problem, problem_size,
+                  "image size %lldx%lld is beyond the %lld pixels an image may have (corrupt "
+                  "header?)",
+                  w, h, static_cast<long long>(kMaxImagePixels));
+  } else {
+    return true;
+  }
+  return false;
+}
+
 bool IsPng(const std::string& bytes) {
   return bytes.size() >= 8 &&
          png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) == 0;
@@ -159,6 +194,10 @@ ImageInfo PngInfo(const std::string& head, const std::string& path) {
   if (head.size() < 29 || head.compare(12, 4, "IHDR") != 0) {
     throw InputError(path, "corrupt PNG: no IHDR chunk at the start");
   }
+  char problem[128];
+  if (!CheckImageSize(BigEndian32(head, 16), BigEndian32(head, 20), problem, sizeof(problem))) {
+    throw InputError(path, std::string("corrupt PNG: ") + problem);
+  }
   ImageInfo info;
   info.width = static_cast<int>(BigEndian32(head, 16));
   info.height = static_cast<int>(BigEndian32(head, 20));
@@ -182,10 +221,6 @@ ImageInfo PngInfo(const std::string& head, const std::string& path) {
       break;
     default:
       throw InputError(path, "corrupt PNG: colour type " + std::to_string(color_type));
-  }
-  if (info.width <= 0 || info.height <= 0) {
-    throw InputError(path, "corrupt PNG: image size " + std::to_string(info.width) + "x" +
-                               std::to_string(info.height));
   }
   return info;
 }

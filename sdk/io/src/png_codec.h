@@ -19,6 +19,14 @@ struct DecodedImage {
   std::vector<uint8_t> bytes;
 };
 
+// The largest image the readers decode: 2^26 pixels (8192 x 8192, eight times a 4K frame). A
+// header that claims more is corrupt or hostile, and decoding it would allocate gigabytes for a
+// file of a hundred bytes.
+inline constexpr int64_t kMaxImagePixels = int64_t{1} << 26;
+// False, with the problem in `problem` (a buffer: the decoders run between setjmp and longjmp,
+// where no object with a destructor may live), if width x height is not an image they decode.
+bool CheckImageSize(int64_t width, int64_t height, char* problem, size_t problem_size);
+
 bool IsPng(const std::string& bytes);
 bool IsJpeg(const std::string& bytes);
 
