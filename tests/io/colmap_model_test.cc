@@ -218,6 +218,10 @@ TEST(ColmapModel, BadInput) {
     WriteBytes(dir + "/cameras.txt", cameras + "9 PINHOLE 10 10 1 1 2\n");
     ExpectInputError([&] { ReadColmapModel(dir); }, dir + "/cameras.txt",
                      "line 6: PINHOLE needs 4 parameters, found 3");
+    // A width that wraps to 160 as an int.
+    WriteBytes(dir + "/cameras.txt", cameras + "9 PINHOLE 4294967456 10 1 1 2 3\n");
+    ExpectInputError([&] { ReadColmapModel(dir); }, dir + "/cameras.txt",
+                     "line 6: image size 4294967456x10");
     WriteBytes(dir + "/cameras.txt", cameras + "9 WEIRD 10 10 1 1 2\n");
     ExpectInputError([&] { ReadColmapModel(dir); }, dir + "/cameras.txt",
                      "unknown camera model 'WEIRD'");

@@ -82,7 +82,8 @@ void ReadCameras(const std::string& path, ColmapModel* model) {
     }
     c.width = ParseId<uint64_t>(w[2], path, line.number, "width");
     c.height = ParseId<uint64_t>(w[3], path, line.number, "height");
-    if (c.width == 0 || c.height == 0) {
+    // The binary reader's bound: sizes become ints (PinholeFromColmap), 2^32 + 160 must not be 160.
+    if (c.width == 0 || c.height == 0 || c.width > (1u << 20) || c.height > (1u << 20)) {
       throw InputError(path, StrCat("line ", line.number, ": image size ", c.width, "x", c.height));
     }
     if (static_cast<int>(w.size()) != 4 + num_params) {
