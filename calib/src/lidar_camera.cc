@@ -242,6 +242,82 @@ ConsistencyScore ScoreLidarCamera(const Sequence& seq, const Pose& T_camera_lida
   return Score(seq, w, T_camera_lidar, options);
 }
 
+ExtrinsicProfile ProfileLidarCamera(const Sequence& seq, const Pose& T_camera_lidar,
+                                    double rotation_step, double translation_step,
+                                    const LidarCameraOptions& options) {
+  if (!(rotation_step > 0) || !(translation_step > 0)) {
+    throw std::invalid_argument("ProfileLidarCamera: the steps must be > 0");
+  }
+  const Workspace w = Prepare(seq, options);
+  const std::vector<PointTrack> tracks = PickPoints(seq, w, T_camera_lidar, options);
+  std::vector<std::unique_ptr<internal::PhotometricPatchCost>> costs;
+  for (const PointTrack& track : tracks) {
+    for (int j : track.frames) {
+      costs.emplace_back(MakeCost(seq, w, track, j, T_camera_lidar, 0, options.patch_spacing));
+    }
+  }
+  const ceres::HuberLoss loss(options.loss_scale);
+  const auto mean_cost = [&](const Pose& T) {
+    double x[7];
+    ToParameters(T, x);
+    std::vector<double> sums(costs.size(), 0.0);
+    ParallelFor(
+        0, static_cast<int>(costs.size()),
+        [&](int i) {
+          double r[internal::kPatchSize];
+          (*costs[i])(x, r);
+          double sq = 0;
+          for (double v : r) sq += v * v;
+          double rho[3];
+          loss.Evaluate(sq, rho);
+          sums[i] = rho[0];
+        },
+        options.num_threads);
+    double total = 0;
+    for (double v : sums) total += v;
+    return total / std::max<size_t>(1, costs.size());
+  };
+  ExtrinsicProfile profile;
+  profile.num_points = static_cast<int>(tracks.size());
+  profile.num_residuals = static_cast<int>(costs.size());
+  for (int a = 0; a < 6; ++a) {
+    AxisProfile& axis = profile.axes[a];
+    axis.step = a < 3 ? rotation_step : translation_step;
+    for (int k = 0; k < 5; ++k) {
+      const double offset = (k - 2) * axis.step;
+      Pose T = T_camera_lidar;
+      if (a < 3) {
+        T.linear() = Eigen::AngleAxisd(offset, Eigen::Vector3d::Unit(a)).toRotationMatrix() *
+                     T_camera_lidar.linear();
+      } else {
+        T.translation() += offset * Eigen::Vector3d::Unit(a - 3);
+      }
+      axis.cost[k] = mean_cost(T);
+    }
+    // Least-squares parabola c0 + c1 k + c2 k^2 over k = -2..2 (closed form for these abscissae).
+    double s0 = 0, s1 = 0, s2 = 0;
+    int lowest = 0;
+    for (int k = 0; k < 5; ++k) {
+      const double u = k - 2;
+      s0 += axis.cost[k];
+      s1 += u * axis.cost[k];
+      s2 += u * u * axis.cost[k];
+      if (axis.cost[k] < axis.cost[lowest]) lowest = k;
+    }
+    const double c1 = s1 / 10, c2 = (s2 - 2 * s0) / 14;
+    const double vertex = c2 > 0 ? -c1 / (2 * c2) : 0;
+    const double highest = *std::max_element(axis.cost, axis.cost + 5);
+    axis.relative_change = (highest - axis.cost[lowest]) / std::max(1e-12, axis.cost[2]);
+    if (c2 > 0 && std::abs(vertex) <= 2) {
+      axis.optimum = vertex * axis.step;
+    } else {
+      axis.optimum = (lowest - 2) * axis.step;
+      axis.beyond = lowest == 0 || lowest == 4;
+    }
+  }
+  return profile;
+}
+
 RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
                                    const LidarCameraOptions& options) {
   const Timer timer;

@@ -2,9 +2,14 @@
 // images, poses and scans (urbanmvs/calib/lidar_camera.h). `refine-lidar` refines it and writes the
 // refined rig; `check` scores the current one and fails (exit code 3) when the images disagree,
 // so that a pipeline can refuse a badly calibrated drive.
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "args.h"
 #include "config_sections.h"
@@ -28,12 +33,17 @@ constexpr double kDegree = 3.14159265358979323846 / 180;
 // synthetic street: 0.136 true, 0.196-0.292 off by 2 degrees / 10 cm. Other cameras and scenes may
 // need their own value.
 constexpr double kDefaultMaxScore = 0.16;
+// Steps of check's per-axis profile: a quarter of the errors it is meant to show (1 degree, 10 cm),
+// so that an error of that size puts the optimum at or beyond the sampled range.
+constexpr double kProfileRotationStep = 0.25 * kDegree;
+constexpr double kProfileTranslationStep = 0.025;
 // `check` exits with this when the score is above --max-score (1 and 2 are errors and usage).
 constexpr int kCheckFailed = 3;
 
 const char kUsage[] =
     "usage: urbanmvs calib refine-lidar DATASET [--out RIG.yaml] [--config FILE] [--frames A:B]\n"
     "       urbanmvs calib check DATASET [--max-score X] [--config FILE] [--frames A:B]\n"
+    "  (both: [--perturb rx,ry,rz,tx,ty,tz])\n"
     "\n"
     "The LiDAR-to-camera extrinsic of a KITTI odometry or raw folder (images, poses and scans),\n"
     "judged by the images themselves: LiDAR points projected into neighbouring frames must land "
@@ -49,11 +59,17 @@ const char kUsage[] =
     "                 images at the LiDAR points (0 = perfect); exits with 3 if it is above\n"
     "                 --max-score. On KITTI it refuses a pitch or roll error of 1 degree;\n"
     "                 yaw and translation errors of that size need refine-lidar to show.\n"
+    "                 Then, per axis, where the images put it (the optimum of the cost within\n"
+    "                 +-0.5 deg / +-5 cm, or beyond), or that the drive does not show it.\n"
+    "                 Without a right camera it compares neighbouring frames alone.\n"
     "\n"
     "  --out RIG.yaml   rig YAML to write (refine-lidar; default: print the correction only)\n"
     "  --max-score X    check: largest accepted score, in [0, 2] (default 0.16)\n"
     "  --config FILE    YAML with a calib: section (configs/default.yaml lists its keys)\n"
-    "  --frames A:B     frame numbers A to B inclusive (default all)\n";
+    "  --frames A:B     frame numbers A to B inclusive (default all)\n"
+    "  --perturb rx,ry,rz,tx,ty,tz\n"
+    "                   move the dataset's extrinsic first (degrees, cm; camera axes x right,\n"
+    "                   y down, z forward): what the check and the refinement make of an error\n";
 
 struct Input {
   Sequence seq;
@@ -61,6 +77,30 @@ struct Input {
   calib::LidarCameraOptions options;
   std::string camera;  // the rig's name of the frames' camera, "cam2"
 };
+
+// "rx,ry,rz,tx,ty,tz": degrees and centimetres, camera axes.
+Eigen::Matrix<double, 6, 1> ParsePerturbation(const std::string& text) {
+  Eigen::Matrix<double, 6, 1> d;
+  std::stringstream in(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (n >= 6 || item.empty() || *end != '\0' || !std::isfinite(v) || std::abs(v) > 90) {
+      throw UsageError(
+          "--perturb: expected six numbers rx,ry,rz,tx,ty,tz (degrees, cm; each "
+          "within +-90), got '" +
+          text + "'");
+    }
+    d(n++) = v;
+  }
+  if (n != 6) {
+    throw UsageError("--perturb: expected six numbers rx,ry,rz,tx,ty,tz (degrees, cm), got '" +
+                     text + "'");
+  }
+  return d;
+}
 
 Input Load(const Args& args) {
   if (args.Positional().size() != 2) throw UsageError("expected one DATASET folder (see --help)");
@@ -80,7 +120,8 @@ Input Load(const Args& args) {
   dataset.last_frame = last;
   dataset.grey = true;
   dataset.load_scans = true;
-  dataset.load_right = in.options.stereo;  // the same-instant stereo partners of the scans
+  // The same-instant stereo partners of the scans, where the recording has a second camera.
+  dataset.load_right = in.options.stereo && io::HasRightCamera(path, dataset);
   std::printf("reading the rig of %s\n", path.c_str());
   std::fflush(stdout);
   in.rig = calib::ReadDatasetRig(path);
@@ -92,6 +133,15 @@ Input Load(const Args& args) {
   in.seq = io::ReadDataset(path, dataset);
   if (!in.seq.has_lidar_extrinsic) throw InputError(path, "no LiDAR-to-camera extrinsic");
   std::printf("%d frames, %zu scans\n", in.seq.size(), in.seq.scans.size());
+  if (args.Has("perturb")) {
+    const Eigen::Matrix<double, 6, 1> d = ParsePerturbation(args.Get("perturb"));
+    Pose& T = in.seq.T_camera_lidar;
+    const Eigen::Vector3d r = d.head<3>() * kDegree;
+    if (r.norm() > 0) T.linear() = Eigen::AngleAxisd(r.norm(), r.normalized()) * T.linear();
+    T.translation() += d.tail<3>() / 100;
+    std::printf("extrinsic perturbed by rotation (%g, %g, %g) deg, translation (%g, %g, %g) cm\n",
+                d(0), d(1), d(2), d(3), d(4), d(5));
+  }
   return in;
 }
 
@@ -100,6 +150,32 @@ void PrintScore(const char* label, const calib::ConsistencyScore& s) {
       "%-8s score %.4f (correlation %.4f, mean |difference| %.2f grey levels; %d points, "
       "%d pairs)\n",
       label, 1 - s.correlation, s.correlation, s.mean_abs_difference, s.num_points, s.num_pairs);
+}
+
+// Where the photometric cost puts each axis around the extrinsic (calib::ProfileLidarCamera).
+void PrintProfile(const calib::ExtrinsicProfile& p) {
+  std::printf(
+      "\nper axis, where the images put it (cost sampled at -2, -1, 0, +1, +2 steps of %.2f deg / "
+      "%.1f cm):\n",
+      kProfileRotationStep / kDegree, kProfileTranslationStep * 100);
+  std::printf("%-14s %16s %14s\n", "axis", "optimum", "cost change");
+  const char* names[6] = {"rot x (right)", "rot y (down)", "rot z (fwd)",
+                          "trans x",       "trans y",      "trans z"};
+  for (int a = 0; a < 6; ++a) {
+    const calib::AxisProfile& axis = p.axes[a];
+    const double unit = a < 3 ? kDegree : 0.01;
+    const char* unit_name = a < 3 ? "deg" : "cm";
+    char optimum[64];
+    if (!axis.Observable()) {
+      std::snprintf(optimum, sizeof(optimum), "not observable");
+    } else if (axis.beyond) {
+      std::snprintf(optimum, sizeof(optimum), "%s %+.2f %s", axis.optimum < 0 ? "<" : ">",
+                    axis.optimum / unit, unit_name);
+    } else {
+      std::snprintf(optimum, sizeof(optimum), "%+.2f %s", axis.optimum / unit, unit_name);
+    }
+    std::printf("%-14s %16s %13.1f%%\n", names[a], optimum, 100 * axis.relative_change);
+  }
 }
 
 int RefineLidar(const Args& args) {
@@ -138,11 +214,18 @@ int Check(const Args& args) {
   const double max_score = args.GetDouble("max-score", kDefaultMaxScore);
   if (!(max_score >= 0 && max_score <= 2)) throw UsageError("--max-score must be in [0, 2]");
   const Input in = Load(args);
+  if (in.options.stereo && !in.seq.HasRight()) {
+    std::printf(
+        "no right camera: scoring against the neighbouring frames alone (their poses' errors "
+        "enter the score)\n");
+  }
   std::printf("scoring T_camera_lidar\n");
   std::fflush(stdout);
   const calib::ConsistencyScore s =
       calib::ScoreLidarCamera(in.seq, in.seq.T_camera_lidar, in.options);
   PrintScore("extrinsic:", s);
+  PrintProfile(calib::ProfileLidarCamera(in.seq, in.seq.T_camera_lidar, kProfileRotationStep,
+                                         kProfileTranslationStep, in.options));
   const double score = 1 - s.correlation;
   if (score > max_score) {
     std::printf(
@@ -158,7 +241,7 @@ int Check(const Args& args) {
 }  // namespace
 
 int RunCalib(int argc, char** argv) {
-  const Args args(argc, argv, {"out", "config", "frames", "max-score"});
+  const Args args(argc, argv, {"out", "config", "frames", "max-score", "perturb"});
   if (args.Help() || args.Positional().empty()) {
     std::cout << kUsage;
     return args.Help() ? 0 : 2;

@@ -165,5 +165,37 @@ TEST(CalibCli, CheckAndRefineOnKitti) {
   EXPECT_LT(after.head<3>().norm(), 0.5 * before.head<3>().norm());
 }
 
+// Drive 0013 as ../shared holds it has no right camera: check scores against the neighbouring
+// frames, says so, and prints where the images put each axis; --perturb moves the extrinsic first.
+TEST(CalibCli, CheckWithoutRightCameraAndPerturbed) {
+  URBANMVS_REQUIRE_DATA(data,
+                        "kitti_raw_2011_09_26_drive_0013_f0-59/2011_09_26/"
+                        "2011_09_26_drive_0013_sync");
+  const std::string config = ::urbanmvs::testing::TempDir("calib_cli_0013") + "/c.yaml";
+  std::ofstream(config) << "calib:\n  max_scans: 6\n";
+  const std::string flags = " --frames 10:30 --config " + config;
+  RunResult r = Urbanmvs("calib check " + data + flags);
+  EXPECT_TRUE(r.code == 0 || r.code == 3) << r.output;
+  EXPECT_NE(r.output.find("no right camera: scoring against the neighbouring frames alone"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("rot x (right)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("trans z"), std::string::npos) << r.output;
+
+  // A degree of pitch: the profile puts rot x a degree back (beyond the sampled half degree).
+  r = Urbanmvs("calib check " + data + flags + " --perturb 1,0,0,0,0,0");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("perturbed by rotation (1, 0, 0) deg"), std::string::npos) << r.output;
+  const size_t row = r.output.find("rot x (right)");
+  ASSERT_NE(row, std::string::npos) << r.output;
+  EXPECT_NE(r.output.substr(row, 40).find("< -0.50 deg"), std::string::npos) << r.output;
+
+  for (const char* bad : {"1,2,3", "1,0,0,0,0,0,0", "a,0,0,0,0,0", "100,0,0,0,0,0"}) {
+    r = Urbanmvs("calib check " + data + flags + " --perturb " + bad);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("--perturb"), std::string::npos) << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace urbanmvs::calib

@@ -16,7 +16,11 @@
 // degree and 1.20 / 0.38 / 1.45 cm.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
+
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "calib_test_util.h"
@@ -134,6 +138,40 @@ TEST(LidarCameraSynthetic, CheckScoreSeparatesTrueFromPerturbed) {
   }
   // Measured: true 0.136, perturbed 0.196-0.292.
   EXPECT_GT(best_perturbed, 1.3 * truth);
+}
+
+// The per-axis profile: at the true extrinsic every observable axis has its optimum at the truth;
+// a degree about x (pitch) or 10 cm along y (down) puts that axis's optimum back towards the truth.
+TEST(LidarCameraSynthetic, ProfilePointsBackToTheTruth) {
+  const Sequence& seq = Street().sequence;
+  LidarCameraOptions options;
+  options.image_level = 0;
+  const double h_rot = 0.25 * kDegree, h_trans = 0.025;
+  const ExtrinsicProfile truth =
+      ProfileLidarCamera(seq, seq.T_camera_lidar, h_rot, h_trans, options);
+  for (int a = 0; a < 6; ++a) {
+    const AxisProfile& axis = truth.axes[a];
+    std::printf("axis %d: optimum %+.4f (%s), change %.1f %%\n", a,
+                axis.optimum / (a < 3 ? kDegree : 0.01), a < 3 ? "deg" : "cm",
+                100 * axis.relative_change);
+    if (!axis.Observable()) continue;
+    EXPECT_FALSE(axis.beyond) << "axis " << a;
+    EXPECT_LT(std::abs(axis.optimum), a < 3 ? 0.1 * kDegree : 0.01) << "axis " << a;
+  }
+  EXPECT_TRUE(truth.axes[0].Observable());
+  EXPECT_TRUE(truth.axes[4].Observable());
+
+  Pose pitched = seq.T_camera_lidar;
+  pitched.linear() = Eigen::AngleAxisd(kDegree, Eigen::Vector3d::UnitX()) * pitched.linear();
+  const AxisProfile pitch = ProfileLidarCamera(seq, pitched, h_rot, h_trans, options).axes[0];
+  EXPECT_TRUE(pitch.Observable());
+  EXPECT_LE(pitch.optimum, -0.5 * kDegree);
+
+  Pose lowered = seq.T_camera_lidar;
+  lowered.translation().y() += 0.10;
+  const AxisProfile down = ProfileLidarCamera(seq, lowered, h_rot, h_trans, options).axes[4];
+  EXPECT_TRUE(down.Observable());
+  EXPECT_LE(down.optimum, -0.05);
 }
 
 }  // namespace

@@ -207,6 +207,36 @@ RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
 ConsistencyScore ScoreLidarCamera(const Sequence& seq, const Pose& T_camera_lidar,
                                   const LidarCameraOptions& options = {});
 
+// The photometric cost along one axis of the extrinsic around a given value: the mean robust cost
+// of the refinement's residuals (points, reference pixels and visibility picked once, at the given
+// extrinsic, finest scale) at offsets -2h, -h, 0, h, 2h along the axis. Where the images put the
+// axis: the vertex of the parabola through the five costs when it is a minimum within the sampled
+// range, else the lowest sample (at an end of the range: the optimum lies beyond it). An axis whose
+// cost changes by less than kMinRelativeChange over the range is not observable in this drive (a
+// move along it slides the points along the surfaces they lie on).
+struct AxisProfile {
+  static constexpr double kMinRelativeChange = 0.01;
+  double step = 0;  // h: radians (rotation axes) or metres (translation axes)
+  double cost[5] = {0, 0, 0, 0, 0};
+  double relative_change = 0;  // (max - min) / cost at 0
+  double optimum = 0;          // radians or metres from the given value
+  bool beyond = false;         // the optimum lies beyond the sampled range (sign of `optimum`)
+  bool Observable() const { return relative_change >= kMinRelativeChange; }
+};
+
+// The six profiles (rotation x, y, z, then translation x, y, z; camera axes as above).
+struct ExtrinsicProfile {
+  AxisProfile axes[6];
+  int num_points = 0;
+  int num_residuals = 0;
+};
+
+// Profiles of the cost around T_camera_lidar with steps of `rotation_step` radians and
+// `translation_step` metres (> 0). Same requirements and errors as RefineLidarCamera.
+ExtrinsicProfile ProfileLidarCamera(const Sequence& seq, const Pose& T_camera_lidar,
+                                    double rotation_step, double translation_step,
+                                    const LidarCameraOptions& options = {});
+
 // Rotation vector of R_a R_b^T (radians) and t_a - t_b, camera axes: the per-axis difference of two
 // extrinsics as RefinementResult reports changes.
 Eigen::Matrix<double, 6, 1> ExtrinsicDifference(const Pose& a, const Pose& b);
