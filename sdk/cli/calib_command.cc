@@ -37,6 +37,8 @@ constexpr double kDefaultMaxScore = 0.16;
 // so that an error of that size puts the optimum at or beyond the sampled range.
 constexpr double kProfileRotationStep = 0.25 * kDegree;
 constexpr double kProfileTranslationStep = 0.025;
+const char* const kAxisNames[6] = {"rot x (right)", "rot y (down)", "rot z (fwd)",
+                                   "trans x",       "trans y",      "trans z"};
 // `check` exits with this when the score is above --max-score (1 and 2 are errors and usage).
 constexpr int kCheckFailed = 3;
 
@@ -60,7 +62,8 @@ const char kUsage[] =
     "                 --max-score. On KITTI it refuses a pitch or roll error of 1 degree;\n"
     "                 yaw and translation errors of that size need refine-lidar to show.\n"
     "                 Then, per axis, where the images put it (the optimum of the cost within\n"
-    "                 +-0.5 deg / +-5 cm, or beyond), or that the drive does not show it.\n"
+    "                 +-0.5 deg / +-5 cm, or beyond), or that the drive does not show it;\n"
+    "                 it also exits with 3 if an axis the drive shows lies beyond.\n"
     "                 Without a right camera it compares neighbouring frames alone.\n"
     "\n"
     "  --out RIG.yaml   rig YAML to write (refine-lidar; default: print the correction only)\n"
@@ -159,8 +162,6 @@ void PrintProfile(const calib::ExtrinsicProfile& p) {
       "%.1f cm):\n",
       kProfileRotationStep / kDegree, kProfileTranslationStep * 100);
   std::printf("%-14s %16s %14s\n", "axis", "optimum", "cost change");
-  const char* names[6] = {"rot x (right)", "rot y (down)", "rot z (fwd)",
-                          "trans x",       "trans y",      "trans z"};
   for (int a = 0; a < 6; ++a) {
     const calib::AxisProfile& axis = p.axes[a];
     const double unit = a < 3 ? kDegree : 0.01;
@@ -174,7 +175,7 @@ void PrintProfile(const calib::ExtrinsicProfile& p) {
     } else {
       std::snprintf(optimum, sizeof(optimum), "%+.2f %s", axis.optimum / unit, unit_name);
     }
-    std::printf("%-14s %16s %13.1f%%\n", names[a], optimum, 100 * axis.relative_change);
+    std::printf("%-14s %16s %13.1f%%\n", kAxisNames[a], optimum, 100 * axis.relative_change);
   }
 }
 
@@ -224,8 +225,9 @@ int Check(const Args& args) {
   const calib::ConsistencyScore s =
       calib::ScoreLidarCamera(in.seq, in.seq.T_camera_lidar, in.options);
   PrintScore("extrinsic:", s);
-  PrintProfile(calib::ProfileLidarCamera(in.seq, in.seq.T_camera_lidar, kProfileRotationStep,
-                                         kProfileTranslationStep, in.options));
+  const calib::ExtrinsicProfile profile = calib::ProfileLidarCamera(
+      in.seq, in.seq.T_camera_lidar, kProfileRotationStep, kProfileTranslationStep, in.options);
+  PrintProfile(profile);
   const double score = 1 - s.correlation;
   if (score > max_score) {
     std::printf(
@@ -234,7 +236,25 @@ int Check(const Args& args) {
         score, max_score);
     return kCheckFailed;
   }
-  std::printf("OK: score %.4f <= --max-score %.4f\n", score, max_score);
+  // An axis the drive shows whose optimum lies beyond the sampled range: the extrinsic is off by
+  // about twice the step or more along it, whatever the score (a degree of yaw scores 0.141 on
+  // KITTI odometry 04, under the default --max-score).
+  std::string off;
+  for (int a = 0; a < 6; ++a) {
+    if (profile.axes[a].Observable() && profile.axes[a].beyond)
+      off += (off.empty() ? "" : ", ") + std::string(kAxisNames[a]);
+  }
+  if (!off.empty()) {
+    std::printf(
+        "FAIL: the images put %s beyond the sampled range (+-0.5 deg / +-5 cm): the LiDAR "
+        "extrinsic is off along it (urbanmvs calib refine-lidar refines it)\n",
+        off.c_str());
+    return kCheckFailed;
+  }
+  std::printf(
+      "OK: score %.4f <= --max-score %.4f, every axis the drive shows within +-0.5 deg / "
+      "+-5 cm\n",
+      score, max_score);
   return 0;
 }
 

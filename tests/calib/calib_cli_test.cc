@@ -165,6 +165,22 @@ TEST(CalibCli, CheckAndRefineOnKitti) {
   EXPECT_LT(after.head<3>().norm(), 0.5 * before.head<3>().norm());
 }
 
+// A degree of yaw (either way) scores under the default --max-score on KITTI odometry 04 (0.141),
+// but the per-axis profile puts the yaw beyond the sampled half degree, and check refuses it.
+// Measured on frames 0-20 with 6 scans: also +10 cm along x is refused; -10 cm along x is not
+// (the drive hardly shows x: its cost changes by 1-2 % over +-5 cm), nor z (below 1 %).
+TEST(CalibCli, CheckRefusesADegreeOfYawThatTheScoreMisses) {
+  URBANMVS_REQUIRE_DATA(data, "kitti_odometry_04");
+  const std::string config = ::urbanmvs::testing::TempDir("calib_cli_yaw") + "/c.yaml";
+  std::ofstream(config) << "calib:\n  max_scans: 6\n";
+  const std::string flags = " --frames 0:20 --config " + config;
+  for (const char* yaw : {"0,1,0,0,0,0", "0,-1,0,0,0,0"}) {
+    const RunResult r = Urbanmvs("calib check " + data + flags + " --perturb " + yaw);
+    EXPECT_EQ(r.code, 3) << r.output;
+    EXPECT_NE(r.output.find("FAIL: the images put rot y (down)"), std::string::npos) << r.output;
+  }
+}
+
 // Drive 0013 as ../shared holds it has no right camera: check scores against the neighbouring
 // frames, says so, and prints where the images put each axis; --perturb moves the extrinsic first.
 TEST(CalibCli, CheckWithoutRightCameraAndPerturbed) {
