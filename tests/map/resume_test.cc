@@ -8,14 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <random>
 
 #include <gtest/gtest.h>
 
+#include "map_pipeline.h"
 #include "test_data.h"
-#include "urbanmvs/fusion/streaming_fusion.h"
 #include "urbanmvs/map/tile_map.h"
-#include "urbanmvs/sim/synthetic_street.h"
 
 namespace fs = std::filesystem;
 
@@ -23,49 +21,6 @@ namespace urbanmvs::map {
 namespace {
 
 constexpr int kKilled = 42;  // exit status of a child that reached its kill point
-constexpr int kCheckpointEvery = 3;
-
-struct Inputs {
-  sim::SyntheticStreet street;
-  std::vector<DepthNormalMaps> maps;  // ground truth with a little noise, one per frame
-};
-
-const Inputs& StreetInputs() {
-  static const Inputs inputs = [] {
-    sim::SyntheticStreetOptions o;
-    o.width = 320;
-    o.height = 96;
-    o.num_frames = 12;
-    o.render_lidar = false;
-    o.render_right = false;
-    o.keypoints_per_frame = 0;
-    Inputs in{sim::GenerateStreet(o), {}};
-    std::mt19937 rng(5);
-    std::normal_distribution<float> noise(0.f, 0.002f);
-    for (int k = 0; k < o.num_frames; ++k) {
-      DepthNormalMaps m = DepthNormalMaps::Allocate(o.width, o.height);
-      for (int y = 0; y < o.height; ++y) {
-        for (int x = 0; x < o.width; ++x) {
-          const float d = in.street.depth[k](x, y);
-          if (!(d > 0.f)) continue;
-          m.depth(x, y) = d * (1.f + noise(rng));
-          for (int c = 0; c < 3; ++c) m.normal(x, y, c) = in.street.normal[k](x, y, c);
-        }
-      }
-      in.maps.push_back(std::move(m));
-    }
-    return in;
-  }();
-  return inputs;
-}
-
-TileMapOptions MapOptions() {
-  TileMapOptions o;
-  o.tile_size = 10.0;
-  o.voxel_size = 0.1;
-  o.memory_budget_mb = 1.0;  // small: tiles are evicted (and written) between checkpoints too
-  return o;
-}
 
 // Where a run dies: after pushing frame `after_frame`, or at the `count`-th write point `point`.
 struct Kill {
@@ -74,41 +29,22 @@ struct Kill {
   int count = 0;
 };
 
-// The reconstruct loop's fusion -> map half, resumable.
-TileMapStats RunPipeline(const std::string& dir, const Kill& kill) {
-  const Inputs& in = StreetInputs();
-  TileMap map(dir, MapOptions(), LocalMapFrame(WorldUp::kMinusY), OpenMode::kResume);
-  int hits = 0;
-  if (!kill.point.empty()) {
-    map.SetFaultHookForTesting([&](const std::string& point) {
-      if (point == kill.point && ++hits == kill.count) std::_Exit(kKilled);
-    });
-  }
-  fusion::FusionOptions fo;
-  fo.num_threads = 1;
-  fusion::StreamingFusion fusion(fo);
-  if (!map.resume_state().empty()) fusion.RestoreState(map.resume_state());
-  const int n = in.street.sequence.size();
-  for (int k = map.next_frame(); k < n; ++k) {
-    DepthNormalMaps maps = in.maps[k];
-    for (fusion::FusedBatch& b : fusion.Push(k, in.street.sequence.frames[k], std::move(maps))) {
-      map.Insert(b.cloud);
-    }
-    if ((k + 1) % kCheckpointEvery == 0) map.Checkpoint(k + 1, fusion.SaveState());
-    if (k == kill.after_frame) std::_Exit(kKilled);
-  }
-  for (fusion::FusedBatch& b : fusion.Finish()) map.Insert(b.cloud);
-  map.Finalize(n);
-  return map.stats();
-}
-
-// Runs the pipeline in a child process; returns its exit status.
+// Runs the pipeline in a child process that dies as told; returns its exit status.
 int RunInChild(const std::string& dir, const Kill& kill) {
   std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
+    int hits = 0;
+    TileMap::FaultHook hook;
+    if (!kill.point.empty()) {
+      hook = [&](const std::string& point) {
+        if (point == kill.point && ++hits == kill.count) std::_Exit(kKilled);
+      };
+    }
     try {
-      RunPipeline(dir, kill);
+      RunPipeline(dir, hook, [&](int k) {
+        if (k == kill.after_frame) std::_Exit(kKilled);
+      });
     } catch (const std::exception& e) {
       std::fprintf(stderr, "child: %s\n", e.what());
       std::_Exit(3);
@@ -120,33 +56,11 @@ int RunInChild(const std::string& dir, const Kill& kill) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::vector<TileCloud> ReadMap(const std::string& dir) {
-  MapReader reader(dir);
-  EXPECT_TRUE(reader.complete());
-  std::vector<TileCloud> tiles;
-  for (const TileId& id : reader.Tiles()) tiles.push_back(reader.ReadTile(id));
-  return tiles;
-}
-
-// The folder holds only what the manifest names (plus the manifest and the projector file).
-void ExpectNoLeftovers(const std::string& dir, size_t num_tiles) {
-  size_t files = 0;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    const std::string name = e.path().filename().string();
-    EXPECT_NE(name[0], '.') << "temporary file left: " << e.path();
-    EXPECT_EQ(name.rfind("state_", 0), std::string::npos) << e.path();
-    ++files;
-  }
-  EXPECT_EQ(files, num_tiles + 2);
-}
-
 class ResumeTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    StreetInputs();
     reference_dir_ = new std::string(testing::TempDir("resume_reference"));
-    const TileMapStats stats = RunPipeline(*reference_dir_, {});
+    const TileMapStats stats = RunPipeline(*reference_dir_);
     reference_ = new std::vector<TileCloud>(ReadMap(*reference_dir_));
     std::printf("reference run: %lld tiles, %lld flushes, %lld reloads, %d checkpoints\n",
                 static_cast<long long>(stats.tiles), static_cast<long long>(stats.flushes),
@@ -167,24 +81,9 @@ class ResumeTest : public ::testing::Test {
     for (const Kill& kill : kills) {
       ASSERT_EQ(RunInChild(dir, kill), kKilled) << name << ": the kill point was not reached";
     }
-    RunPipeline(dir, {});
+    RunPipeline(dir);
     const std::vector<TileCloud> resumed = ReadMap(dir);
-    ASSERT_EQ(resumed.size(), reference_->size()) << name;
-    uint64_t points = 0;
-    for (size_t t = 0; t < resumed.size(); ++t) {
-      const TileCloud& a = resumed[t];
-      const TileCloud& b = (*reference_)[t];
-      ASSERT_EQ(a.id, b.id) << name;
-      ASSERT_EQ(a.cloud.size(), b.cloud.size()) << name << " tile " << a.id.x << "," << a.id.y;
-      for (size_t i = 0; i < a.cloud.size(); ++i) {
-        ASSERT_EQ(a.counts[i], b.counts[i]) << name;
-        ASSERT_EQ(a.cloud.points[i], b.cloud.points[i]) << name;
-        ASSERT_EQ(a.cloud.normals[i], b.cloud.normals[i]) << name;
-        ASSERT_EQ(a.cloud.colors[i], b.cloud.colors[i]) << name;
-      }
-      points += a.TotalCount();
-    }
-    EXPECT_GT(points, 50000u);
+    EXPECT_GT(ExpectSameMap(resumed, *reference_, name), 50000u);
     ExpectNoLeftovers(dir, resumed.size());
     fs::remove_all(dir);
   }

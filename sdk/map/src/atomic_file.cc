@@ -25,7 +25,7 @@ void WriteAll(int fd, const std::string& bytes, const std::string& path) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+      throw WriteError(path, std::string("cannot write: ") + std::strerror(errno));
     }
     done += static_cast<size_t>(n);
   }
@@ -39,17 +39,17 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes,
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    throw InputError(path, "cannot write: folder " + dir.string() + " does not exist");
+    throw WriteError(path, "cannot write: folder " + dir.string() + " does not exist");
   }
   // Hidden, and named after the target and the process, so concurrent writers never collide.
   const fs::path tmp =
       dir / ("." + target.filename().string() + kTempMarker + std::to_string(::getpid()));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+  if (fd < 0) throw WriteError(path, std::string("cannot write: ") + std::strerror(errno));
   try {
     WriteAll(fd, bytes, path);
     if (::fsync(fd) != 0) {
-      throw InputError(path, std::string("cannot write: fsync failed: ") + std::strerror(errno));
+      throw WriteError(path, std::string("cannot write: fsync failed: ") + std::strerror(errno));
     }
   } catch (...) {
     ::close(fd);
@@ -57,15 +57,16 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes,
     throw;
   }
   if (::close(fd) != 0) {
+    const int error = errno;  // before the removal can change it
     fs::remove(tmp, ec);
-    throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+    throw WriteError(path, std::string("cannot write: ") + std::strerror(error));
   }
   if (hook) hook("temp_written");
   fs::rename(tmp, target, ec);
   if (ec) {
     const std::string reason = ec.message();
     fs::remove(tmp, ec);
-    throw InputError(path, "cannot write: rename failed: " + reason);
+    throw WriteError(path, "cannot write: rename failed: " + reason);
   }
   // The rename itself must reach the disk before anything relies on it (the manifest commits
   // tiles; old generations are deleted after it).

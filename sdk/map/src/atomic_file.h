@@ -6,12 +6,21 @@
 #include <functional>
 #include <string>
 
+#include "urbanmvs/core/error.h"
+
 namespace urbanmvs::map::internal {
 
 using AtomicHook = std::function<void(const std::string&)>;
 
+// A write that failed (disk full, read-only, ...): an InputError naming the file, told apart from
+// the errors of reading so that the tile map can add what its folder still holds.
+class WriteError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 // `hook`, if set, is called with "temp_written" after the temporary file is complete and before the
-// rename (the crash tests exit there). Throws InputError(path, reason) on failure.
+// rename (the crash tests exit there). Throws WriteError(path, reason) on failure.
 void WriteFileAtomically(const std::string& path, const std::string& bytes,
                          const AtomicHook& hook = nullptr);
 

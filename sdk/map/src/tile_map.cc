@@ -9,6 +9,7 @@
 
 #include "atomic_file.h"
 #include "crc32.h"
+#include "disk_space.h"
 #include "manifest.h"
 #include "tile_store.h"
 #include "urbanmvs/core/error.h"
@@ -57,7 +58,8 @@ struct TileMap::Impl {
   uint64_t next_generation = 0;
   std::string committed_state_file;
   bool resumed = false;
-  int next_frame = 0;
+  bool has_commit = false;  // a manifest of this map is on disk (resumed, or committed since)
+  int next_frame = 0;       // of the last commit
   std::string resume_state;
   bool finalized = false;
   TileMapStats stats;
@@ -89,6 +91,9 @@ struct TileMap::Impl {
   void WriteTile(const TileId& id, TileRecord& r);
   void EnforceBudget();
   void Commit(int next, bool complete, const std::string& state);
+  // Rethrows a failed write (a full disk, most likely) naming the disk and what the folder still
+  // holds: the last commit, which no failed write touches.
+  [[noreturn]] void FailWrite(const internal::WriteError& e) const;
 };
 
 void TileMap::Impl::Open(OpenMode mode) {
@@ -154,6 +159,7 @@ void TileMap::Impl::Open(OpenMode mode) {
   next_generation = m.next_generation;
   next_frame = m.next_frame;
   resumed = true;
+  has_commit = true;
   stats.tiles = static_cast<int64_t>(tiles.size());
 }
 
@@ -218,8 +224,19 @@ void TileMap::Impl::Commit(int next, bool complete, const std::string& state) {
     state_crc = internal::Crc32(state.data(), state.size());
     Hook("state_written");
   }
-  for (auto& [id, r] : tiles) {
-    if (r.memory && r.dirty) WriteTile(id, r);
+  // A state file no manifest will name is garbage (the tile files written stay: they hold the
+  // tiles' voxels, and a later commit names them).
+  auto remove_state = [&] {
+    std::error_code ec;
+    if (!state_file.empty()) fs::remove(Path(state_file), ec);
+  };
+  try {
+    for (auto& [id, r] : tiles) {
+      if (r.memory && r.dirty) WriteTile(id, r);
+    }
+  } catch (const internal::WriteError&) {
+    remove_state();
+    throw;
   }
   internal::Manifest m;
   m.tile_size = options.tile_size;
@@ -236,8 +253,13 @@ void TileMap::Impl::Commit(int next, bool complete, const std::string& state) {
     if (!r.file.file.empty()) m.tiles.push_back(r.file);
   }
   Hook("before_manifest");
-  internal::WriteFileAtomically(Path(internal::kManifestName), internal::FormatManifest(m),
-                                HookFor("manifest"));
+  try {
+    internal::WriteFileAtomically(Path(internal::kManifestName), internal::FormatManifest(m),
+                                  HookFor("manifest"));
+  } catch (const internal::WriteError&) {
+    remove_state();
+    throw;
+  }
   Hook("manifest_written");
   // Committed: the files the previous manifest named and this one does not are garbage.
   std::error_code ec;
@@ -252,7 +274,18 @@ void TileMap::Impl::Commit(int next, bool complete, const std::string& state) {
   }
   committed_state_file = state_file;
   next_frame = next;
+  has_commit = true;
   stats.checkpoints++;
+}
+
+void TileMap::Impl::FailWrite(const internal::WriteError& e) const {
+  const std::string kept =
+      !has_commit      ? StrCat("nothing was checkpointed yet: ", dir, " holds no map")
+      : next_frame > 0 ? StrCat("the map in ", dir, " is intact at its last complete checkpoint, ",
+                                "frames 0 to ", next_frame - 1, ": resume it once there is space")
+                       : StrCat("the map in ", dir,
+                                " is intact at its last complete checkpoint, which holds no frame");
+  throw InputError(e.source(), StrCat(e.problem(), " (", internal::DescribeDisk(dir), "); ", kept));
 }
 
 TileMap::TileMap(const std::string& directory, const TileMapOptions& options, const MapFrame& frame,
@@ -365,7 +398,11 @@ void TileMap::Insert(const PointCloud& cloud) {
     r.dirty = true;
     r.last_touch = ++s.touch_clock;
     s.SetResident(r);
-    s.EnforceBudget();
+    try {
+      s.EnforceBudget();
+    } catch (const internal::WriteError& e) {
+      s.FailWrite(e);
+    }
     begin = end;
   }
   s.stats.points_inserted += static_cast<int64_t>(n);
@@ -374,14 +411,23 @@ void TileMap::Insert(const PointCloud& cloud) {
 
 void TileMap::Checkpoint(int next_frame, const std::string& state) {
   if (impl_->finalized) throw std::logic_error("TileMap::Checkpoint after Finalize");
-  impl_->Commit(next_frame, false, state);
+  try {
+    impl_->Commit(next_frame, false, state);
+  } catch (const internal::WriteError& e) {
+    impl_->FailWrite(e);
+  }
 }
 
 void TileMap::Finalize(int num_frames) {
   Impl& s = *impl_;
   if (s.finalized) return;
-  s.Commit(num_frames, true, "");
-  WriteMapProjectorInfo(s.Path(kMapProjectorInfoName), s.frame);
+  try {
+    // The projector file first: once the manifest says complete, the map has everything.
+    WriteMapProjectorInfo(s.Path(kMapProjectorInfoName), s.frame);
+    s.Commit(num_frames, true, "");
+  } catch (const internal::WriteError& e) {
+    s.FailWrite(e);
+  }
   for (auto& [id, r] : s.tiles) {
     r.memory.reset();
     s.SetResident(r);

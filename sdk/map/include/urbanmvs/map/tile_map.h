@@ -31,6 +31,11 @@
 //   tile_map.Finalize(n);
 //
 // The map then equals, voxel for voxel, the map of a run that never stopped (given the same maps).
+//
+// A write that fails (a full disk) throws InputError naming the file, the disk (device, mount
+// point, free bytes) and the last complete checkpoint, which the folder still holds untouched: the
+// run resumes from it once there is space. The TileMap that threw is done with (points inserted
+// since that checkpoint are in the resumed run again, not in it).
 #pragma once
 
 #include <cstddef>
