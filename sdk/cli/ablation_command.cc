@@ -123,7 +123,7 @@ int RunAblation(int argc, char** argv) {
     o.depth_normal_consistency = row.gc;
     o.refine = row.ref;
     mvs::PatchMatch pm(o);
-    const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(refiner_options, o);
+    const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(refiner_options, o, config);
     pm.SetRefiner(refiner.get());
     LogInfo(StrCat("ablation: ", row.name));
     std::vector<DepthNormalMaps> maps = pm.Run(sequence, row.kp ? seed_function : nullptr);

@@ -109,13 +109,12 @@ Input Load(const Args& args) {
   if (args.Positional().size() != 2) throw UsageError("expected one DATASET folder (see --help)");
   const std::string path = args.Positional()[1];
   Input in;
-  if (args.Has("config")) {
-    const io::Config config = io::Config::Load(args.Get("config"));
-    config.Read("calib", &in.options);
-    config.CheckNoUnusedKeys(ConfigSections());
-  }
+  const io::Config config =
+      args.Has("config") ? io::Config::Load(args.Get("config")) : io::Config();
+  config.Read("calib", &in.options);
+  config.CheckNoUnusedKeys(ConfigSections());
   std::string error;
-  if (!in.options.Check(&error)) throw UsageError("calib." + error);
+  if (!in.options.Check(&error)) FailOptions(config, "calib", error);
   io::DatasetOptions dataset;
   dataset.format = io::DetectDatasetFormat(path);
   const auto [first, last] = args.GetRange("frames", {0, -1});

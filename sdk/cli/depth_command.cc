@@ -55,13 +55,13 @@ int RunDepth(int argc, char** argv) {
   io::DatasetOptions dataset;
   mvs::PatchMatchOptions options;
   refine::RefinerOptions refiner_options;
-  if (args.Has("config")) {
-    const io::Config config = io::Config::Load(args.Get("config"));
-    config.Read("dataset", &dataset);
-    config.Read("patch_match", &options);
-    config.Read("refine", &refiner_options);
-    config.CheckNoUnusedKeys(ConfigSections());
-  }
+  const io::Config config =
+      args.Has("config") ? io::Config::Load(args.Get("config")) : io::Config();
+  config.Read("dataset", &dataset);
+  config.Read("patch_match", &options);
+  config.Read("refine", &refiner_options);
+  config.CheckNoUnusedKeys(ConfigSections());
+
   const auto range = args.GetRange("frames", {dataset.first_frame, dataset.last_frame});
   dataset.first_frame = range.first;
   dataset.last_frame = range.second;
@@ -69,8 +69,8 @@ int RunDepth(int argc, char** argv) {
     throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
   }
   std::string error;
-  if (!options.Check(&error)) throw UsageError("patch_match." + error);
-  const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(refiner_options, options);
+  if (!options.Check(&error)) FailOptions(config, "patch_match", error);
+  const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(refiner_options, options, config);
 
   const std::string path = args.Positional()[0];
   // The stereo partner as a source where the recording has one.

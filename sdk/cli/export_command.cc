@@ -35,15 +35,14 @@ int RunExport(int argc, char** argv) {
   if (args.Positional().size() != 1) throw UsageError("expected one MAP_DIR (see --help)");
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
   map_export::ExportOptions options;
-  if (args.Has("config")) {
-    const io::Config config = io::Config::Load(args.Get("config"));
-    config.Read("export", &options);
-    config.CheckNoUnusedKeys(ConfigSections());
-  }
+  const io::Config config =
+      args.Has("config") ? io::Config::Load(args.Get("config")) : io::Config();
+  config.Read("export", &options);
+  config.CheckNoUnusedKeys(ConfigSections());
   if (args.Has("ply")) options.ply = true;
   if (args.Has("las")) options.las = true;
   std::string error;
-  if (!options.Check(&error)) throw UsageError("export." + error);
+  if (!options.Check(&error)) FailOptions(config, "export", error);
   const std::string map_dir = args.Positional()[0];
   const std::string out = args.Get("out", (fs::path(map_dir) / "export").string());
   const map_export::ExportSummary s = map_export::ExportMap(map_dir, out, options);

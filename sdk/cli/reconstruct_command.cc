@@ -116,7 +116,7 @@ int RunReconstruct(int argc, char** argv) {
 
   // --- PatchMatch + refiner + fusion -------------------------------------------------------------
   mvs::PatchMatch patch_match(s.patch_match);
-  const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(s.refine, s.patch_match);
+  const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(s.refine, s.patch_match, io::Config());
   patch_match.SetRefiner(refiner.get());
   fusion::StreamingFusion fusion(s.fusion);
   if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());

@@ -9,8 +9,9 @@
 namespace urbanmvs::cli {
 namespace {
 
-void CheckOrThrow(bool ok, const std::string& section, const std::string& error) {
-  if (!ok) throw UsageError(section + "." + error);
+void CheckOrThrow(const io::Config& config, bool ok, const std::string& section,
+                  const std::string& error) {
+  if (!ok) FailOptions(config, section, error);
 }
 
 }  // namespace
@@ -36,12 +37,12 @@ ReconstructSetup ReadReconstructSetup(const Args& args) {
   s.dataset.first_frame = range.first;
   s.dataset.last_frame = range.second;
   std::string error;
-  CheckOrThrow(s.patch_match.Check(&error), "patch_match", error);
-  CheckOrThrow(s.refine.Check(&error), "refine", error);
-  CheckOrThrow(s.fusion.Check(&error), "fusion", error);
-  CheckOrThrow(s.map.Check(&error), "map", error);
+  CheckOrThrow(config, s.patch_match.Check(&error), "patch_match", error);
+  CheckOrThrow(config, s.refine.Check(&error), "refine", error);
+  CheckOrThrow(config, s.fusion.Check(&error), "fusion", error);
+  CheckOrThrow(config, s.map.Check(&error), "map", error);
 #ifdef URBANMVS_CLI_WITH_EXPORT
-  CheckOrThrow(s.export_options.Check(&error), "export", error);
+  CheckOrThrow(config, s.export_options.Check(&error), "export", error);
 #endif
   return s;
 }

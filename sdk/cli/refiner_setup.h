@@ -6,6 +6,7 @@
 #include <string>
 
 #include "args.h"
+#include "config_sections.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/mvs/patch_match_options.h"
 #include "urbanmvs/refine/graph_refiner.h"
@@ -13,13 +14,14 @@
 namespace urbanmvs::cli {
 
 // A refiner with `options` on PatchMatch's backend (it runs where PatchMatch keeps the maps) when
-// `patch_match.refine` is on, else null; it must outlive the run. Throws UsageError("refine.<field>
-// ...") for bad options.
-inline std::unique_ptr<refine::GraphRefiner> MakeRefiner(
-    refine::RefinerOptions options, const mvs::PatchMatchOptions& patch_match) {
+// `patch_match.refine` is on, else null; it must outlive the run. Bad options: FailOptions (the
+// config's file and line where it sets the key).
+inline std::unique_ptr<refine::GraphRefiner> MakeRefiner(refine::RefinerOptions options,
+                                                         const mvs::PatchMatchOptions& patch_match,
+                                                         const io::Config& config) {
   options.backend = patch_match.backend;
   std::string error;
-  if (!options.Check(&error)) throw UsageError("refine." + error);
+  if (!options.Check(&error)) FailOptions(config, "refine", error);
   if (!patch_match.refine) return nullptr;
   return std::make_unique<refine::GraphRefiner>(options);
 }

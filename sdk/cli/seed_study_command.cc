@@ -188,10 +188,15 @@ int RunSeedStudy(int argc, char** argv) {
     if (seed < 0) throw UsageError("--seed: must be >= 0");
     study.seed = static_cast<uint64_t>(seed);
   }
-  if (std::string error; !study.Check(&error)) throw UsageError(error);
+  if (std::string error; !study.Check(&error)) {
+    const std::string section = "patch_match.";
+    if (error.rfind(section, 0) == 0)
+      FailOptions(config, "patch_match", error.substr(section.size()));
+    throw UsageError(error);
+  }
   // Every run goes through the whole schedule, Ref included when patch_match.refine is on.
   const std::unique_ptr<refine::GraphRefiner> refiner =
-      MakeRefiner(refiner_options, study.patch_match);
+      MakeRefiner(refiner_options, study.patch_match, config);
   study.refiner = refiner.get();
 
   // Providers, with their options from the config's seeds.<name> sections.

@@ -140,9 +140,18 @@ TEST(DepthCommand, BadInputGivesOneLineErrors) {
   const std::string e = ErrorOf<InputError>({f.street, "--config", typo, "--out", out});
   EXPECT_NE(e.find("typo.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("refine.num_iteration"), std::string::npos) << e;
-  const std::string bad = WriteConfig("bad_refine.yaml", "refine:\n  num_iterations: 0\n");
-  EXPECT_NE(ErrorOf<UsageError>({f.street, "--config", bad, "--out", out}).find("num_iterations"),
-            std::string::npos);
+  // A value out of range names the file and the key's line (it used to name neither).
+  const std::string bad =
+      WriteConfig("bad_refine.yaml", "# comment\nrefine:\n  num_iterations: 0\n");
+  const std::string bad_error = ErrorOf<InputError>({f.street, "--config", bad, "--out", out});
+  EXPECT_NE(bad_error.find("bad_refine.yaml: line 3: refine.num_iterations"), std::string::npos)
+      << bad_error;
+  const std::string sources = WriteConfig("bad_sources.yaml", "patch_match:\n  num_sources: 99\n");
+  const std::string sources_error =
+      ErrorOf<InputError>({f.street, "--config", sources, "--out", out});
+  EXPECT_NE(sources_error.find("bad_sources.yaml: line 2: patch_match.num_sources: must be <= 8"),
+            std::string::npos)
+      << sources_error;
   const std::string range = ErrorOf<InputError>({f.street, "--out", out, "--frames", "7:9"});
   EXPECT_NE(range.find("no frames"), std::string::npos) << range;
   // Numbers beyond int are refused, not wrapped (4294967297 used to run frame 1).

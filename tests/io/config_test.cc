@@ -150,6 +150,17 @@ TEST(Config, UnknownKeysAreReportedWithTheirLines) {
   EXPECT_NO_THROW(clean.CheckNoUnusedKeys({"fusion"}));
 }
 
+TEST(Config, LineOfAKey) {
+  const Config config = Config::FromString(
+      "# comment\nmvs:\n  num_iterations: 3\n  patchmatch:\n    window: 5\ntop: 1\n", "c.yaml");
+  EXPECT_EQ(config.Line("mvs.num_iterations"), 3);
+  EXPECT_EQ(config.Line("mvs.patchmatch.window"), 5);
+  EXPECT_EQ(config.Line("top"), 6);
+  EXPECT_EQ(config.Line("mvs.absent"), 0);
+  EXPECT_EQ(config.Line("absent.key"), 0);
+  EXPECT_EQ(Config().Line("mvs.num_iterations"), 0);
+}
+
 TEST(Config, TypeErrorsNameFileKeyAndLine) {
   StageOptions o;
   struct Case {

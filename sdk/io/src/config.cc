@@ -321,6 +321,14 @@ ConfigReader Config::Reader(const std::string& section) const {
 
 bool Config::Has(const std::string& section) const { return Resolve(*state_, section).IsMap(); }
 
+int Config::Line(const std::string& key) const {
+  const size_t dot = key.rfind('.');
+  const YAML::Node section = Resolve(*state_, dot == std::string::npos ? "" : key.substr(0, dot));
+  if (!section.IsMap()) return 0;
+  const YAML::Node value = Child(section, key.substr(dot == std::string::npos ? 0 : dot + 1));
+  return value.IsDefined() ? LineOf(value) : 0;
+}
+
 std::vector<std::string> Config::UnusedKeys() const {
   std::vector<std::pair<std::string, int>> unused;
   CollectUnused(*state_, state_->root, "", &unused);

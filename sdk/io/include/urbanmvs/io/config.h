@@ -89,6 +89,9 @@ class Config {
     VisitFields(*options, reader);
   }
   bool Has(const std::string& section) const;
+  // The line of a dotted key ("patch_match.num_sources") in the file; 0 if the file does not set
+  // it.
+  int Line(const std::string& key) const;
 
   // Keys never read, as "section.key", in file order. A map under a key that was never read as a
   // section is reported once (by its own key).
