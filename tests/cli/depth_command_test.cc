@@ -152,6 +152,12 @@ TEST(DepthCommand, BadInputGivesOneLineErrors) {
   EXPECT_NE(sources_error.find("bad_sources.yaml: line 2: patch_match.num_sources: must be <= 8"),
             std::string::npos)
       << sources_error;
+  // 48 rows are too few for 3 scales (64 needed): the error names the dataset and the frame.
+  const std::string scales = WriteConfig("three_scales.yaml", "patch_match:\n  num_scales: 3\n");
+  const std::string small = ErrorOf<InputError>({f.street, "--config", scales, "--out", out});
+  EXPECT_NE(small.find(f.street + ": frame 000000.png: image 160x48 is too small for 3 scales"),
+            std::string::npos)
+      << small;
   const std::string range = ErrorOf<InputError>({f.street, "--out", out, "--frames", "7:9"});
   EXPECT_NE(range.find("no frames"), std::string::npos) << range;
   // Numbers beyond int are refused, not wrapped (4294967297 used to run frame 1).

@@ -83,16 +83,20 @@ void SeedsAtLevel(const SeedMap& seeds, int level, int width, int height, std::v
 }
 
 // A frame's camera at every pyramid level, after checking its camera and pose. `what` names the
-// camera in the messages ("" for the reference camera, "right " for the stereo partner).
-std::vector<PinholeCamera> CameraLevels(const Frame& f, int num_scales, const char* what) {
+// camera in the messages ("" for the reference camera, "right " for the stereo partner), `source`
+// the dataset ("" if none).
+std::vector<PinholeCamera> CameraLevels(const Frame& f, int num_scales, const char* what,
+                                        const std::string& source) {
+  const std::string name = source.empty() ? f.name : StrCat(source, ": frame ", f.name);
   std::string error;
-  if (!f.camera.Check(&error)) throw InputError(f.name, StrCat("bad ", what, "camera: ", error));
+  if (!f.camera.Check(&error)) throw InputError(name, StrCat("bad ", what, "camera: ", error));
   if (!IsValidPose(f.T_world_camera, 1e-4))
-    throw InputError(f.name, StrCat(what, "pose is not a valid rigid transform"));
+    throw InputError(name, StrCat(what, "pose is not a valid rigid transform"));
   const int min_size = 16 << (num_scales - 1);
   if (f.camera.width < min_size || f.camera.height < min_size) {
-    throw InputError(f.name, StrCat(what, "image ", f.camera.width, "x", f.camera.height,
-                                    " is too small for ", num_scales, " scales"));
+    throw InputError(name, StrCat(what, "image ", f.camera.width, "x", f.camera.height,
+                                  " is too small for ", num_scales, " scales (at least ", min_size,
+                                  "x", min_size, "; patch_match.num_scales)"));
   }
   std::vector<PinholeCamera> levels{f.camera};
   for (int l = 1; l < num_scales; ++l) levels.push_back(levels.back().Downsampled());
@@ -429,7 +433,7 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
   const int n = frames.size();
   for (int i = 0; i < n; ++i) {
     Frame f = frames.Info(i);
-    m.cameras.push_back(CameraLevels(f, m.options.num_scales, ""));
+    m.cameras.push_back(CameraLevels(f, m.options.num_scales, "", frames.Source()));
     m.info.push_back(std::move(f));
   }
   m.has_right = m.options.stereo_source && frames.HasRight();
@@ -437,7 +441,7 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
   m.right_poses.clear();
   for (int i = 0; m.has_right && i < n; ++i) {
     const Frame r = frames.RightInfo(i);
-    m.right_cameras.push_back(CameraLevels(r, m.options.num_scales, "right "));
+    m.right_cameras.push_back(CameraLevels(r, m.options.num_scales, "right ", frames.Source()));
     m.right_poses.push_back(r.T_world_camera);
   }
   m.BuildPlan();

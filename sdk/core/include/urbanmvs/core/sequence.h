@@ -46,6 +46,8 @@ class FrameSource {
   virtual bool HasRight() const { return false; }
   virtual Frame RightInfo(int i) const;
   virtual Frame LoadRight(int i) const;
+  // Where the frames come from (a dataset folder), for messages; "" if nothing to name.
+  virtual std::string Source() const { return ""; }
 };
 
 // A FrameSource over frames already in memory (does not copy the sequence; it must outlive the
@@ -59,6 +61,7 @@ class SequenceFrameSource : public FrameSource {
   bool HasRight() const override { return sequence_.HasRight(); }
   Frame RightInfo(int i) const override { return InfoOf(sequence_.right_frames.at(i)); }
   Frame LoadRight(int i) const override { return sequence_.right_frames.at(i); }
+  std::string Source() const override { return sequence_.source; }
 
  private:
   static Frame InfoOf(const Frame& f) {
