@@ -263,6 +263,12 @@ TEST(KittiOdometry, BadInput) {
                      dir + "/image_2/" + seq.frames[1].name,
                      StrCat("is ", w + 40, "x", h + 16, ", but ", seq.frames[0].name));
   }
+  {  // times.txt going backwards (it was accepted)
+    const std::string dir = FreshCopy("odo_times_back");
+    WriteBytes(dir + "/times.txt", "0.0\n0.2\n0.1\n");
+    ExpectInputError([&] { ReadKittiOdometry(dir, options); }, dir + "/times.txt",
+                     "line 3: time goes backwards");
+  }
   {  // a truncated calibration: P3 and Tr are cut
     const std::string dir = FreshCopy("odo_cut_calib");
     const std::string calib = ReadBytes(dir + "/calib.txt");

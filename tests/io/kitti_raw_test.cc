@@ -181,6 +181,30 @@ TEST(KittiRaw, BadInput) {
     ExpectInputError([&] { ReadKittiRaw(d, options); }, path, "line 2: expected a timestamp");
     WriteBytes(path, times.substr(0, times.find('\n') + 1));
     ExpectInputError([&] { ReadKittiRaw(d, options); }, path, "has 1 timestamps");
+    // Two lines swapped: time goes backwards (it was accepted).
+    const size_t first = times.find('\n') + 1, second = times.find('\n', first) + 1;
+    WriteBytes(path,
+               times.substr(first, second - first) + times.substr(0, first) + times.substr(second));
+    ExpectInputError([&] { ReadKittiRaw(d, options); }, path, "line 2: time goes backwards");
+  }
+  {
+    // A GPS fix 25,000 km off (latitude + 90 degrees on the equator's scale) was accepted.
+    const std::string d = CopyDrive(drive, "raw_oxts_jump");
+    const std::string path = d + "/oxts/data/0000000002.txt";
+    const std::string record = ReadBytes(path);
+    const double lat = std::stod(record.substr(0, record.find(' ')));
+    WriteBytes(path, std::to_string(lat - 90) + record.substr(record.find(' ')));
+    ExpectInputError([&] { ReadKittiRaw(d, options); }, path, "the position jumps");
+  }
+  {
+    // Image files named .PNG are read like .png (they were ignored: "no images").
+    const std::string d = CopyDrive(drive, "raw_upper_case");
+    for (const auto& e : fs::directory_iterator(d + "/image_02/data")) {
+      fs::rename(e.path(), fs::path(e.path()).replace_extension(".PNG"));
+    }
+    const Sequence seq = ReadKittiRaw(d, options);
+    ASSERT_EQ(seq.size(), 5);
+    EXPECT_EQ(seq.frames[0].name, "0000000000.PNG");
   }
   {
     const std::string d = CopyDrive(drive, "raw_velo");

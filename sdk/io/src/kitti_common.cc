@@ -1,6 +1,7 @@
 #include "kitti_common.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <limits>
 
@@ -57,8 +58,11 @@ std::vector<NumberedFile> ListNumberedFiles(const std::string& dir,
         !std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; })) {
       continue;
     }
-    if (std::find(extensions.begin(), extensions.end(), p.extension().string()) ==
-        extensions.end()) {
+    // Extensions in any case (".PNG" as ".png").
+    std::string extension = p.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (std::find(extensions.begin(), extensions.end(), extension) == extensions.end()) {
       continue;
     }
     const long long number = std::stoll(stem);

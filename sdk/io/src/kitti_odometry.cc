@@ -175,7 +175,12 @@ std::vector<double> ReadTimes(const std::string& path) {
       throw InputError(path,
                        StrCat(where, ": expected one timestamp, found ", words.size(), " values"));
     }
-    times.push_back(internal::ParseDoubles(words, path, where)[0]);
+    const double t = internal::ParseDoubles(words, path, where)[0];
+    if (!times.empty() && t < times.back()) {
+      throw InputError(
+          path, StrCat(where, ": time goes backwards (", t, " s after ", times.back(), " s)"));
+    }
+    times.push_back(t);
   }
   if (times.empty()) throw InputError(path, "no timestamps in the file");
   return times;

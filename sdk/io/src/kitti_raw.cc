@@ -25,6 +25,10 @@ constexpr double kEarthRadius = 6378137.0;  // metres, WGS84 equator (the devkit
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRotationTolerance = 1e-3;
 constexpr double kMaxImageSide = 1 << 16;  // pixels
+// Fastest plausible motion between two frames (m/s), and the interval assumed for two frames with
+// the same timestamp (s).
+constexpr double kMaxSpeed = 100;
+constexpr double kMinFrameInterval = 0.01;
 
 Eigen::Matrix3d CheckedRotation(const std::vector<double>& v, const std::string& path,
                                 const std::string& key) {
@@ -94,7 +98,12 @@ std::vector<double> ReadRawTimestamps(const std::string& path) {
       first_seconds = seconds;
       first_fraction = fraction;
     }
-    times.push_back(static_cast<double>(seconds - first_seconds) + (fraction - first_fraction));
+    const double t = static_cast<double>(seconds - first_seconds) + (fraction - first_fraction);
+    if (!times.empty() && t < times.back()) {
+      throw InputError(path, StrCat("line ", i + 1, ": time goes backwards (", lines[i],
+                                    " is before the line above)"));
+    }
+    times.push_back(t);
   }
   if (times.empty()) throw InputError(path, "no timestamps in the file");
   return times;
@@ -299,6 +308,19 @@ Sequence ReadKittiRaw(const std::string& drive_dir, const KittiRawOptions& optio
       seq.scans[i] = ReadVelodyneBin(JoinPath(drive_dir, "velodyne_points/data/" + stem + ".bin"));
     }
   });
+  // A GPS/IMU record that jumps (a corrupt fix) would put its frame kilometres away.
+  for (int i = 1; i < n; ++i) {
+    const Frame& a = seq.frames[i - 1];
+    const Frame& b = seq.frames[i];
+    const double metres = (b.T_world_camera.translation() - a.T_world_camera.translation()).norm();
+    const double seconds = b.timestamp - a.timestamp;
+    if (metres > kMaxSpeed * std::max(seconds, kMinFrameInterval)) {
+      throw InputError(
+          JoinPath(oxts_dir, fs::path(b.name).stem().string() + ".txt"),
+          StrCat("the position jumps ", metres, " m from frame ", a.index, " in ", seconds,
+                 " s (more than ", kMaxSpeed * 3.6, " km/h): a corrupt GPS/IMU record?"));
+    }
+  }
   internal::CheckSameImageSize(seq.frames, JoinPath(image_dir, "data"));
   internal::CheckSameImageSize(seq.right_frames, JoinPath(right_dir, "data"));
   seq.T_camera_lidar = calib.T_camk_velo(cam);
