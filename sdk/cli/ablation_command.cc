@@ -1,7 +1,9 @@
 // urbanmvs ablation DATASET --out RESULTS.md: the paper's ablation table (Table II) on a KITTI
 // sequence with LiDAR ground truth: baseline (ACMP), baseline + MS + Ref, + MS, + MS + KP, + MS +
 // KP + GC, full.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -60,6 +62,18 @@ const Row kRows[] = {{"Baseline (ACMP)", false, false, false, false},
 
 std::string Mark(bool on) { return on ? "yes" : "-"; }
 
+// Throws InputError(path, ...) if `path` cannot be opened for writing; leaves an existing file as
+// it is and no file where there was none.
+void CheckWritable(const std::string& path) {
+  std::error_code ec;
+  const bool existed = fs::exists(path, ec);
+  errno = 0;
+  if (!std::ofstream(path, std::ios::app)) {
+    throw InputError(path, StrCat("cannot write: ", errno != 0 ? std::strerror(errno) : "failed"));
+  }
+  if (!existed) fs::remove(path, ec);
+}
+
 }  // namespace
 
 int RunAblation(int argc, char** argv) {
@@ -73,6 +87,9 @@ int RunAblation(int argc, char** argv) {
   if (!args.Has("out")) throw UsageError("--out RESULTS.md is required");
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
   const std::string path = args.Positional()[0];
+  // The outputs must be writable before the work, not after it.
+  CheckWritable(args.Get("out"));
+  if (args.Has("json")) CheckWritable(args.Get("json"));
 
   io::DatasetOptions dataset;
   mvs::PatchMatchOptions base;

@@ -1,5 +1,10 @@
 // Export of a tile map: PCD read back through PCL's reader, LAS 1.4 through a minimal reader
 // written here from the specification, PLY through io, and Autoware's metadata.
+#include <sched.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -264,6 +269,43 @@ TEST(Export, BadMapsAreNamed) {
   EXPECT_THROW(ExportMap(map_dir, empty + "/out2", ExportOptions()), InputError);
   fs::remove_all(map_dir);
   fs::remove_all(empty);
+}
+
+// On a full disk the PCD export says so (it said only that PCL's writer failed): the export runs in
+// a child with its own mount namespace and a 16 KiB tmpfs over the output folder (root only;
+// skipped otherwise).
+TEST(Export, AFullDiskIsNamed) {
+  const std::string map_dir = MakeMap("export_full_map", true);
+  const std::string out = testing::TempDir("export_full_out");
+  const std::string report = testing::TempDir("export_full_report") + "/report.txt";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (unshare(CLONE_NEWNS) != 0 ||
+        mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0 ||
+        mount("tmpfs", out.c_str(), "tmpfs", 0, "size=16k") != 0) {
+      std::ofstream(report) << "cannot mount a tmpfs: " << std::strerror(errno);
+      _exit(77);
+    }
+    try {
+      ExportMap(map_dir, out, ExportOptions());
+      _exit(1);
+    } catch (const InputError& e) {
+      std::ofstream(report) << e.what();
+      _exit(0);
+    } catch (...) {
+      _exit(2);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  std::ifstream in(report);
+  const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_TRUE(WIFEXITED(status)) << "the export died of signal " << WTERMSIG(status);
+  if (WEXITSTATUS(status) == 77) GTEST_SKIP() << message;
+  ASSERT_EQ(WEXITSTATUS(status), 0) << "the export did not fail on a 16 KiB disk";
+  EXPECT_NE(message.find(out), std::string::npos) << message;
+  EXPECT_NE(message.find("is full (the tile needs"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -1,4 +1,7 @@
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
@@ -9,6 +12,8 @@
 
 namespace urbanmvs::map_export {
 namespace {
+
+namespace fs = std::filesystem;
 
 void AddField(pcl::PCLPointCloud2* cloud, const char* name, uint8_t datatype, uint32_t* offset) {
   pcl::PCLPointField f;
@@ -57,10 +62,27 @@ void WriteTilePcd(const std::string& path, const map::TileCloud& tile, bool norm
     if (normals) std::memcpy(p + normal_offset, t.cloud.normals[i].data(), 12);
     std::memcpy(p + count_offset, &t.counts[i], 4);
   }
+  // PCL writes the header; the data are written here with checked writes: PCL's writeBinary maps
+  // the file into memory, and on a full disk the first store into it kills the process (SIGBUS).
   internal::TempPath temp(path);
-  pcl::PCDWriter writer;
-  if (writer.writeBinary(temp.path(), cloud) != 0) {
-    throw InputError(path, "cannot write: PCL's PCD writer failed");
+  const std::string header = pcl::PCDWriter().generateHeaderBinary(cloud, Eigen::Vector4f::Zero(),
+                                                                   Eigen::Quaternionf::Identity()) +
+                             "DATA binary\n";
+  std::FILE* f = std::fopen(temp.path().c_str(), "wb");
+  if (f == nullptr) throw InputError(path, StrCat("cannot write: ", std::strerror(errno)));
+  bool ok = std::fwrite(header.data(), 1, header.size(), f) == header.size() &&
+            std::fwrite(cloud.data.data(), 1, cloud.data.size(), f) == cloud.data.size();
+  ok = std::fflush(f) == 0 && ok;
+  const int error = errno;
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok) {
+    const int e = error != 0 ? error : errno;
+    if (e == ENOSPC) {
+      throw InputError(
+          path, StrCat("cannot write: the disk of ", fs::path(path).parent_path().string(),
+                       " is full (the tile needs ", header.size() + cloud.data.size(), " bytes)"));
+    }
+    throw InputError(path, StrCat("cannot write: ", std::strerror(e)));
   }
   temp.Commit();
 }
