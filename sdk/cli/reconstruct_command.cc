@@ -116,7 +116,8 @@ int RunReconstruct(int argc, char** argv) {
 
   // --- PatchMatch + refiner + fusion -------------------------------------------------------------
   mvs::PatchMatch patch_match(s.patch_match);
-  const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(s.refine, s.patch_match, io::Config());
+  const std::unique_ptr<refine::GraphRefiner> refiner =
+      MakeRefiner(s.refine, s.patch_match, io::Config());
   patch_match.SetRefiner(refiner.get());
   fusion::StreamingFusion fusion(s.fusion);
   if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());
@@ -160,7 +161,7 @@ int RunReconstruct(int argc, char** argv) {
           }
           progress.Advance();
         },
-        s.provider->name() == "none" ? nullptr : seeds);
+        s.provider->GivesSeeds() ? seeds : nullptr);
   }
   for (fusion::FusedBatch& b : fusion.Finish()) {
     points += b.cloud.size();

@@ -62,8 +62,8 @@ Sequence LoadReconstructSequence(const Args& args, ReconstructSetup* setup, std:
   } else {
     *source = args.Positional()[0];
     io::DatasetOptions options = setup->dataset;
-    if (setup->provider->name() == "lidar") options.load_scans = true;
-    if (setup->provider->name() == "stereo") options.load_right = true;
+    if (setup->provider->NeedsScans()) options.load_scans = true;
+    if (setup->provider->NeedsRightCamera()) options.load_right = true;
     // The stereo partner as a PatchMatch source where the recording has one.
     if (setup->patch_match.stereo_source && io::HasRightCamera(*source, options))
       options.load_right = true;

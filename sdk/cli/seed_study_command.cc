@@ -213,7 +213,6 @@ int RunSeedStudy(int argc, char** argv) {
       throw UsageError("--providers: unknown seed provider '" + name +
                        "' (known: " + sensors::SeedProviderNames() + ")");
     }
-    needs_right |= name == "stereo";
     if (name == "keypoints") {
       sensors::KeypointSeedOptions k;
       config.Read("seeds.keypoints", &k);
@@ -231,6 +230,7 @@ int RunSeedStudy(int argc, char** argv) {
     } else {
       providers.push_back({name, sensors::CreateSeedProvider(name, config)});
     }
+    needs_right |= providers.back().provider->NeedsRightCamera();
   }
   // Sections of providers not swept (one config serves several runs) and seeds.provider are still
   // checked.

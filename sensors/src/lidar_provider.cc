@@ -159,6 +159,7 @@ class LidarSeedProvider : public SeedProvider {
       : SeedProvider(options.quality), options_(options) {}
 
   std::string name() const override { return "lidar"; }
+  bool NeedsScans() const override { return true; }
 
   void Prepare(const Sequence& sequence) override {
     if (!sequence.HasScans() || sequence.scans.size() != sequence.frames.size()) {

@@ -17,6 +17,7 @@ class NoSeedProvider : public SeedProvider {
  public:
   explicit NoSeedProvider(const SeedQualityOptions& quality) : SeedProvider(quality) {}
   std::string name() const override { return "none"; }
+  bool GivesSeeds() const override { return false; }
   SparseDepth Samples(const Sequence&, int) const override { return {}; }
   SeedMap Rasterize(const SparseDepth&, const Frame&) const override { return {}; }
 };

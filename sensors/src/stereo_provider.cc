@@ -52,6 +52,7 @@ class StereoSeedProvider : public SeedProvider {
       : SeedProvider(options.quality), options_(options) {}
 
   std::string name() const override { return "stereo"; }
+  bool NeedsRightCamera() const override { return true; }
 
   void Prepare(const Sequence& sequence) override {
     if (sequence.right_frames.size() != sequence.frames.size()) {

@@ -22,6 +22,17 @@ TEST(SeedProviderRegistry, ListsTheBuiltInProviders) {
   }
 }
 
+// What each provider needs of a dataset, said by the provider (commands load it; none compares
+// names).
+TEST(SeedProviderRegistry, ProvidersSayWhatTheyNeed) {
+  for (const char* name : {"none", "lidar", "stereo", "tracked_keypoints"}) {
+    const auto provider = CreateSeedProvider(name);
+    EXPECT_EQ(provider->NeedsScans(), std::string(name) == "lidar") << name;
+    EXPECT_EQ(provider->NeedsRightCamera(), std::string(name) == "stereo") << name;
+    EXPECT_EQ(provider->GivesSeeds(), std::string(name) != "none") << name;
+  }
+}
+
 TEST(SeedProviderRegistry, UnknownNamesAreErrors) {
   testing::ExpectInputError([] { CreateSeedProvider("radar"); }, "seed provider",
                             "unknown seed provider 'radar' (known: none, keypoints");

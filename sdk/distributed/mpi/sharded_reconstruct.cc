@@ -215,7 +215,7 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
             pending.push_back(frame);
           }
         },
-        setup.provider->name() == "none" ? nullptr : seeds);
+        setup.provider->GivesSeeds() ? seeds : nullptr);
     progress.Finish();
   }
   report.patch_match_seconds = patch_match.stats().total;

@@ -49,6 +49,13 @@ class SeedProvider {
   // The registry name ("lidar", ...).
   virtual std::string name() const = 0;
 
+  // What the provider reads of a dataset beyond the frames' images (a command loads it for it):
+  // the LiDAR scans, the stereo partner of every frame. The defaults: neither.
+  virtual bool NeedsScans() const { return false; }
+  virtual bool NeedsRightCamera() const { return false; }
+  // False for a provider that never gives a seed ("none"): PatchMatch then runs unseeded.
+  virtual bool GivesSeeds() const { return true; }
+
   // Called once per sequence before any frame: aligns keypoint models with the sequence's world
   // frame, reads per-image files, tracks corners. Throws InputError naming the file or the sequence
   // when the sensor data is missing or bad. The default does nothing.
