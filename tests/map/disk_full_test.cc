@@ -101,7 +101,10 @@ Outcome RunInChild(const std::string& map_dir, const std::string& copy_dir,
   }
   int status = 0;
   waitpid(pid, &status, 0);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(report)};
+  const Outcome outcome{WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(report)};
+  // URBANMVS_PRINT_ERRORS=1 prints the message, to review its wording (as the io tests do).
+  if (std::getenv("URBANMVS_PRINT_ERRORS")) std::printf("  error: %s\n", outcome.report.c_str());
+  return outcome;
 }
 
 // What the folder left by a failed run must be: the last checkpoint the error names, intact.
