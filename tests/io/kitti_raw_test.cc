@@ -10,6 +10,7 @@
 #include "io_test_util.h"
 #include "test_data.h"
 #include "urbanmvs/core/error.h"
+#include "urbanmvs/io/image_io.h"
 
 namespace urbanmvs::io {
 namespace {
@@ -242,6 +243,33 @@ TEST(KittiRaw, CalibImageSizeOutOfRange) {
     const std::string dir = WriteRawCalib("raw_size", "S_rect_02: " + size);
     ExpectInputError([&] { ReadKittiRawCalib(dir); }, dir + "/calib_cam_to_cam.txt",
                      "S_rect_02: not an image size in pixels (whole numbers from 1 to 65536)");
+  }
+}
+
+// Found by kitti_times_fuzzer: a timestamp with a negative hour passed the range check (hour > 23
+// only) and overflowed hour * 3600 (undefined behaviour); sscanf's own overflow of a long field was
+// undefined too.
+TEST(KittiRaw, TimestampFieldsOutOfRange) {
+  const std::string day = WriteRawCalib("raw_times_range", "S_rect_02: 2 2");
+  const std::string drive = day + "/2011_09_26_drive_0001_sync";
+  fs::create_directories(drive + "/image_02/data");
+  fs::create_directories(drive + "/oxts/data");
+  for (const std::string frame : {"0000000000", "0000000001"}) {
+    WritePng(drive + "/image_02/data/" + frame + ".png", ImageU8(2, 2, 3));
+    WriteBytes(drive + "/oxts/data/" + frame + ".txt",
+               "49.01 8.43 116.4 0.03 0.01 1.57 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n");
+  }
+  KittiRawOptions options;
+  options.load_images = false;
+  const std::string times = drive + "/image_02/timestamps.txt";
+  WriteBytes(times, "2011-09-26 13:08:24.967930880\n2011-09-26 13:08:25.071313664\n");
+  EXPECT_NEAR(ReadKittiRaw(drive, options).frames[1].timestamp, 0.103382784, 1e-9);
+  for (const std::string second : {"2011-09-26 -609004203:08:25.36", "2011-09-26 13:-8:25.36",
+                                   "2011-09-26 99999999999:08:25.36", "-011-09-26 13:08:25.36"}) {
+    WriteBytes(times, "2011-09-26 13:08:24.967930880\n" + second + "\n");
+    ExpectInputError(
+        [&] { ReadKittiRaw(drive, options); }, times,
+        "line 2: expected a timestamp 'YYYY-MM-DD hh:mm:ss.fraction', found '" + second);
   }
 }
 

@@ -68,10 +68,12 @@ void ParseTimestamp(const std::string& line, const std::string& path, int line_n
                     int64_t* seconds, double* fraction) {
   int year = 0, month = 0, day = 0, hour = 0, minute = 0, consumed = 0;
   double second = 0;
-  if (std::sscanf(line.c_str(), "%d-%d-%d %d:%d:%lf%n", &year, &month, &day, &hour, &minute,
+  // Field widths keep every number within int (sscanf's overflow is undefined); each field is then
+  // checked for its range (a negative hour once overflowed hour * 3600).
+  if (std::sscanf(line.c_str(), "%4d-%2d-%2d %2d:%2d:%lf%n", &year, &month, &day, &hour, &minute,
                   &second, &consumed) != 6 ||
-      month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59 ||
-      !(second >= 0 && second < 61) ||
+      year < 1 || month < 1 || month > 12 || day < 1 || day > 31 || hour < 0 || hour > 23 ||
+      minute < 0 || minute > 59 || !(second >= 0 && second < 61) ||
       line.find_first_not_of(" \t\r", consumed) != std::string::npos) {
     throw InputError(
         path, StrCat("line ", line_number,
