@@ -34,8 +34,8 @@
 //
 // A write that fails (a full disk) throws InputError naming the file, the disk (device, mount
 // point, free bytes) and the last complete checkpoint, which the folder still holds untouched: the
-// run resumes from it once there is space. The TileMap that threw is done with (points inserted
-// since that checkpoint are in the resumed run again, not in it).
+// run resumes from it once there is space. The TileMap that threw is not to be used further: the
+// resumed run inserts again what came after that checkpoint.
 #pragma once
 
 #include <cstddef>
