@@ -70,7 +70,8 @@ int RunDepth(int argc, char** argv) {
   }
   std::string error;
   if (!options.Check(&error)) FailOptions(config, "patch_match", error);
-  const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(refiner_options, options, config);
+  const std::unique_ptr<refine::GraphRefiner> refiner =
+      MakeRefiner(refiner_options, options, config);
 
   const std::string path = args.Positional()[0];
   // The stereo partner as a source where the recording has one.
