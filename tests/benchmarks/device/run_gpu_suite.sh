@@ -8,12 +8,12 @@ OUT=${OUT:-/tmp/out}
 mkdir -p "$OUT/json"
 export URBANMVS_DATA=$PWD/.devdata
 LOG="$OUT/log.txt"
-run() {  # name timeout command...
-  name=$1; t=$2; shift 2
-  echo "=== $name: $*" | tee -a "$LOG"
-  start=$(date +%s)
-  timeout "$t" "$@" >>"$LOG" 2>&1; rc=$?
-  echo "=== $name: rc=$rc, $(( $(date +%s) - start )) s" | tee -a "$LOG"
+run() {  # name timeout command... (run_ prefixes: the suites' own variables stay theirs)
+  run_name=$1; run_t=$2; shift 2
+  echo "=== $run_name: $*" | tee -a "$LOG"
+  run_start=$(date +%s)
+  timeout "$run_t" "$@" >>"$LOG" 2>&1; run_rc=$?
+  echo "=== $run_name: rc=$run_rc, $(( $(date +%s) - run_start )) s" | tee -a "$LOG"
 }
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv | tee -a "$LOG"
 SAN=$(command -v compute-sanitizer || ls /usr/local/cuda*/bin/compute-sanitizer 2>/dev/null | head -1)
