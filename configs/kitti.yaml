@@ -9,8 +9,8 @@ patch_match:
   min_depth: 0.6     # BASELINES.md protocol
   max_depth: 96.0
   min_baseline: 0.05 # KITTI stops at traffic lights: frames closer than 5 cm are not used as sources
-  # A stronger geometric term than the paper's (tau 2, lambda_rep 0.1, N_geom 2). Chosen on odometry 04, the
-  # only sequence with ground truth here: treat as tuned, not validated (docs/BENCHMARKS.md, 2026-12-13).
+  # A stronger geometric term than the paper's (tau 2, lambda_rep 0.1, N_geom 2). Chosen on odometry 04 and
+  # confirmed on drive 0013, where the paper's term is 0.03 AbsRel worse (docs/BENCHMARKS.md, 2026-12-22).
   tau: 8.0
   lambda_rep: 0.2
   num_geom_iterations: 3
