@@ -1,46 +1,33 @@
-// The configuration and input of a reconstruct run, shared by `urbanmvs reconstruct` and the MPI
-// launcher `urbanmvs-mpi` (sdk/distributed/mpi), so that both read the same flags and config the
-// same way and reconstruct the same frames.
+// The flags and config of a reconstruct run, shared by `urbanmvs reconstruct` and the MPI launcher
+// `urbanmvs-mpi` (a library both link), so that both read them the same way and reconstruct the
+// same frames.
 #pragma once
 
-#include <memory>
 #include <string>
 
 #include "args.h"
 #include "urbanmvs/core/sequence.h"
 #include "urbanmvs/export/map_export.h"  // ExportOptions only (header-only)
-#include "urbanmvs/fusion/fusion_options.h"
-#include "urbanmvs/io/dataset.h"
-#include "urbanmvs/map/tile_map_options.h"
-#include "urbanmvs/mvs/patch_match_options.h"
-#include "urbanmvs/refine/graph_refiner.h"
-#include "urbanmvs/sensors/seed_provider.h"
+#include "urbanmvs/io/config.h"
+#include "urbanmvs/pipeline/reconstruct_options.h"
 
 namespace urbanmvs::cli {
 
 struct ReconstructSetup {
-  io::DatasetOptions dataset;
-  mvs::PatchMatchOptions patch_match;
-  refine::RefinerOptions refine;
-  fusion::FusionOptions fusion;
-  map::TileMapOptions map;
-  map_export::ExportOptions export_options;
-  std::unique_ptr<sensors::SeedProvider> provider;
+  pipeline::ReconstructOptions options;
+  map_export::ExportOptions export_options;  // read here, checked by the command that exports
+  io::Config config;                         // --config (for errors that name its lines)
 };
 
-// Reads --config (all sections), --seeds, --backend and --frames of `args` and checks every
-// section's options. Throws UsageError naming the flag or "section.field" and the problem,
-// InputError for a bad config file.
+// Reads --config (all sections), --seeds, --backend and --frames of `args` and checks the
+// pipeline's options. Throws UsageError naming the flag or "section.field" and the problem,
+// InputError for a bad config file or a bad value set in it (naming the file and the line).
 ReconstructSetup ReadReconstructSetup(const Args& args);
 
 // The frames to reconstruct: the built-in synthetic street (416x128, 8 frames) without a
-// positional DATASET, else the dataset's frames of setup->dataset (the scans or the stereo
-// partner too when the seed provider needs them; with `load_images` false, cameras and poses
-// only). *source names the input. Throws InputError if no frame is left.
-Sequence LoadReconstructSequence(const Args& args, ReconstructSetup* setup, std::string* source,
-                                 bool load_images = true);
-
-// Frames [begin, end) of `sequence` with their stereo partners and scans (a copy).
-Sequence SubSequence(const Sequence& sequence, int begin, int end);
+// positional DATASET, else pipeline::LoadSequence of the dataset with `options`. *source names
+// the input. Throws InputError if no frame is left.
+Sequence LoadReconstructSequence(const Args& args, const pipeline::ReconstructOptions& options,
+                                 std::string* source, bool load_images = true);
 
 }  // namespace urbanmvs::cli

@@ -1,5 +1,5 @@
 // What the commands that run PatchMatch share: the Ref stage, and the error of a run that could
-// reconstruct nothing.
+// reconstruct nothing (the pipeline's).
 #pragma once
 
 #include <memory>
@@ -9,6 +9,7 @@
 #include "config_sections.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/mvs/patch_match_options.h"
+#include "urbanmvs/pipeline/reconstructor.h"
 #include "urbanmvs/refine/graph_refiner.h"
 
 namespace urbanmvs::cli {
@@ -26,12 +27,7 @@ inline std::unique_ptr<refine::GraphRefiner> MakeRefiner(refine::RefinerOptions 
   return std::make_unique<refine::GraphRefiner>(options);
 }
 
-// Why a run of `frames` frames reconstructed none (every frame was skipped for want of sources).
-inline std::string NothingReconstructed(const mvs::PatchMatchOptions& patch_match, int frames) {
-  return StrCat("no frame could be reconstructed: none of the ", frames,
-                " frame(s) has a source view at least patch_match.min_baseline ",
-                patch_match.min_baseline, " m away within ", patch_match.max_source_offset,
-                " frames (a single frame, or a car that does not move)");
-}
+// Why a run reconstructed nothing: pipeline::NothingReconstructed.
+using pipeline::NothingReconstructed;
 
 }  // namespace urbanmvs::cli

@@ -14,11 +14,8 @@ if(MPI_CXX_FOUND)
 
   # urbanmvs-mpi: `reconstruct` sharded over MPI ranks. Without PCL (like urbanmvs-gpu), so it runs
   # on the GPU machines; the map is exported with `urbanmvs export`.
-  add_executable(urbanmvs-mpi mpi/urbanmvs_mpi_main.cc mpi/sharded_reconstruct.cc
-    ${PROJECT_SOURCE_DIR}/sdk/cli/reconstruct_setup.cc)
-  target_include_directories(urbanmvs-mpi PRIVATE ${PROJECT_SOURCE_DIR}/sdk/cli ${PROJECT_SOURCE_DIR}/sdk/export/include)
-  target_link_libraries(urbanmvs-mpi PRIVATE urbanmvs_distributed_mpi urbanmvs_cli_args urbanmvs::io urbanmvs::sim
-    urbanmvs::mvs urbanmvs::refine urbanmvs::fusion urbanmvs::map urbanmvs::sensors urbanmvs::gpu)
+  add_executable(urbanmvs-mpi mpi/urbanmvs_mpi_main.cc mpi/sharded_reconstruct.cc)
+  target_link_libraries(urbanmvs-mpi PRIVATE urbanmvs_distributed_mpi urbanmvs_cli_setup urbanmvs::gpu)
   urbanmvs_set_warnings(urbanmvs-mpi)
   install(TARGETS urbanmvs-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   message(STATUS "UrbanMVS: MPI launcher urbanmvs-mpi ON (${MPIEXEC_EXECUTABLE})")

@@ -3,11 +3,12 @@ urbanmvs_add_test(configs_test SOURCES configs_test.cc
 # `urbanmvs depth` (the command function compiled with the CLI's flag parser) on a small synthetic street.
 urbanmvs_add_test(depth_command_test
   SOURCES depth_command_test.cc ${PROJECT_SOURCE_DIR}/sdk/cli/depth_command.cc
-  DEPS urbanmvs::mvs urbanmvs::refine urbanmvs::eval urbanmvs::io urbanmvs::sim urbanmvs_cli_args
+  DEPS urbanmvs::mvs urbanmvs::refine urbanmvs::eval urbanmvs::io urbanmvs::sim urbanmvs::pipeline
+    urbanmvs_cli_args
   TIMEOUT 600)
 target_include_directories(configs_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/cli)
 # `urbanmvs ablation`'s checks of its arguments (no reconstruction runs).
 urbanmvs_add_test(ablation_command_test
   SOURCES ablation_command_test.cc ${PROJECT_SOURCE_DIR}/sdk/cli/ablation_command.cc
   DEPS urbanmvs::mvs urbanmvs::refine urbanmvs::eval urbanmvs::io urbanmvs::sensors urbanmvs::gpu
-    urbanmvs_cli_args)
+    urbanmvs::pipeline urbanmvs_cli_args)

@@ -159,7 +159,7 @@ TEST_F(MpiReconstructTest, TwoRanksAndOneRankGiveTheSingleProcessMap) {
 
 // `reconstruct` killed right after its checkpoint at frame 10 (the test hook) and resumed gives the
 // map of an uninterrupted run: the resumed run re-estimates the frames the remaining ones read
-// (distributed::ComputeRange) and fuses from the checkpointed fusion state.
+// (mvs::ComputeRange) and fuses from the checkpointed fusion state.
 TEST_F(MpiReconstructTest, AKilledAndResumedReconstructionGivesTheSameMap) {
   ASSERT_EQ(simulate_->exit_code, 0) << simulate_->output;
   const std::string cli = std::string(URBANMVS_CLI_BIN) + " reconstruct " + *street_;

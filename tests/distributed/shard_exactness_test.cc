@@ -13,6 +13,12 @@
 namespace urbanmvs::distributed {
 namespace {
 
+// The dependency helpers live next to source selection (mvs); the shard plan is built on them.
+using mvs::FrameDependency;
+using mvs::PatchMatchChain;
+using mvs::PatchMatchDependencies;
+using mvs::PatchMatchReach;
+
 mvs::PatchMatchOptions SmallSchedule() {
   mvs::PatchMatchOptions o;
   o.num_scales = 2;

@@ -9,6 +9,13 @@
 namespace urbanmvs::distributed {
 namespace {
 
+// The dependency helpers live next to source selection (mvs); the shard plan is built on them.
+using mvs::ComputeRange;
+using mvs::FrameDependency;
+using mvs::PatchMatchChain;
+using mvs::PatchMatchDependencies;
+using mvs::PatchMatchReach;
+
 TEST(PatchMatchReachTest, SourceOffsetTimesTheChainOfGeometricPassesPlusOne) {
   mvs::PatchMatchOptions o;  // the paper's schedule: 3 levels, 2 geometric passes, sources within 6
   EXPECT_EQ(PatchMatchReach(o), 6 * (3 * 2 + 1));

@@ -23,6 +23,6 @@ urbanmvs_add_test(sensors_kitti_test SOURCES kitti_seeds_test.cc
 # The seed study library and `urbanmvs seed-study` (the command function compiled with the CLI's flag parser).
 urbanmvs_add_test(sensors_study_test
   SOURCES seed_study_test.cc seed_study_command_test.cc ${PROJECT_SOURCE_DIR}/sdk/cli/seed_study_command.cc
-  DEPS urbanmvs::sensors urbanmvs::refine urbanmvs::eval urbanmvs::io urbanmvs::sim urbanmvs_cli_args
+  DEPS urbanmvs::sensors urbanmvs::refine urbanmvs::eval urbanmvs::io urbanmvs::sim urbanmvs::pipeline urbanmvs_cli_args
        urbanmvs_sensors_test_street
   TIMEOUT 900)

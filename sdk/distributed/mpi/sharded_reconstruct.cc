@@ -31,6 +31,7 @@
 #include "urbanmvs/map/map_merge.h"
 #include "urbanmvs/map/tile_map.h"
 #include "urbanmvs/mvs/patch_match.h"
+#include "urbanmvs/pipeline/reconstructor.h"
 
 namespace fs = std::filesystem;
 
@@ -58,20 +59,19 @@ constexpr int kFusionStateTag = 1;
 // Frames of the shard [shard.compute_begin, shard.compute_end) with their images. A dataset is
 // read again for just that range; the poses are taken from the whole-range read `info`, since a
 // reader may place the world origin at the first frame it reads.
-Sequence LoadShard(const cli::Args& args, cli::ReconstructSetup* setup, const Sequence& info,
-                   const Shard& shard) {
+Sequence LoadShard(const cli::Args& args, const pipeline::ReconstructOptions& options,
+                   const Sequence& info, const Shard& shard) {
   if (shard.num_computed() == 0) return Sequence();
   if (args.Positional().empty())
-    return cli::SubSequence(info, shard.compute_begin, shard.compute_end);
-  const io::DatasetOptions whole = setup->dataset;
-  setup->dataset.first_frame = info.frames[shard.compute_begin].index;
-  setup->dataset.last_frame = info.frames[shard.compute_end - 1].index;
+    return pipeline::SubSequence(info, shard.compute_begin, shard.compute_end);
+  pipeline::ReconstructOptions range = options;
+  range.dataset.first_frame = info.frames[shard.compute_begin].index;
+  range.dataset.last_frame = info.frames[shard.compute_end - 1].index;
   std::string source;
-  Sequence part = cli::LoadReconstructSequence(args, setup, &source);
-  setup->dataset = whole;
+  Sequence part = cli::LoadReconstructSequence(args, range, &source);
   if (part.size() != shard.num_computed()) {
-    throw InputError(source, StrCat("frames ", setup->dataset.first_frame, "..",
-                                    setup->dataset.last_frame, " hold ", part.size(),
+    throw InputError(source, StrCat("frames ", range.dataset.first_frame, "..",
+                                    range.dataset.last_frame, " hold ", part.size(),
                                     " frames, the whole range had ", shard.num_computed()));
   }
   for (int k = 0; k < part.size(); ++k) {
@@ -141,7 +141,8 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
         VisibleDeviceForRank(comm.local_rank(), args.GetInt("gpus", 0), visible ? visible : "");
     setenv("CUDA_VISIBLE_DEVICES", report.device.c_str(), 1);
   }
-  cli::ReconstructSetup setup = cli::ReadReconstructSetup(args);
+  const cli::ReconstructSetup setup = cli::ReadReconstructSetup(args);
+  const pipeline::ReconstructOptions& options = setup.options;
   const fs::path out = args.Get("out");
   if (rank == 0 && fs::exists(out / "manifest.txt")) {
     throw InputError((out / "manifest.txt").string(),
@@ -150,33 +151,34 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
 
   // --- Plan -----------------------------------------------------------------------------------
   std::string source;
-  const Sequence info = cli::LoadReconstructSequence(args, &setup, &source, /*load_images=*/false);
+  const Sequence info = cli::LoadReconstructSequence(args, options, &source, /*load_images=*/false);
   const int n = info.size();
   // The halo the selected sources truly need (all ranks select the same sources from the same
-  // poses), usually well inside the bound PatchMatchReach.
+  // poses), usually well inside the bound mvs::PatchMatchReach.
   std::vector<Pose> poses;
   for (const Frame& f : info.frames) poses.push_back(f.T_world_camera);
-  const std::vector<Shard> shards = PlanShards(PatchMatchDependencies(poses, setup.patch_match),
-                                               ranks, PatchMatchChain(setup.patch_match));
+  const std::vector<Shard> shards =
+      PlanShards(mvs::PatchMatchDependencies(poses, options.patch_match), ranks,
+                 mvs::PatchMatchChain(options.patch_match));
   int halo = 0;
   for (const Shard& s : shards) {
     halo = std::max({halo, s.begin - s.compute_begin, s.compute_end - s.end});
   }
-  const int reach = PatchMatchReach(setup.patch_match);
+  const int reach = mvs::PatchMatchReach(options.patch_match);
   const Shard& shard = shards[rank];
   LogInfo(StrCat("urbanmvs-mpi: ", source, ", ", n, " frames on ", ranks,
                  " ranks; PatchMatch halo ", halo, " frames (bound ", reach, ")\n",
                  DescribeShards(shards)));
 
   // --- PatchMatch over the shard --------------------------------------------------------------
-  const Sequence part = LoadShard(args, &setup, info, shard);
-  const map::MapFrame map_frame = map::LocalMapFrame(setup.map.world_up);
+  const Sequence part = LoadShard(args, options, info, shard);
+  const map::MapFrame map_frame = map::LocalMapFrame(options.map.world_up);
   const fs::path shard_dir = out / "shards" / StrCat("rank_", rank);
-  map::TileMap tile_map(shard_dir.string(), setup.map, map_frame, map::OpenMode::kOverwrite);
+  map::TileMap tile_map(shard_dir.string(), options.map, map_frame, map::OpenMode::kOverwrite);
   PointRouter router(ranks, [&](const Eigen::Vector3f& p) {
     return tile_map.TileOf(map_frame.T_map_world * p.cast<double>());
   });
-  fusion::StreamingFusion fusion(setup.fusion);
+  fusion::StreamingFusion fusion(options.fusion);
   // Ranks > 0 park their owned frames' maps on disk until the fusion state arrives.
   const fs::path spill_dir = out / "shards" / StrCat("pending_rank_", rank);
   std::unique_ptr<MapSpill> spill;
@@ -191,16 +193,18 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
     }
     report.fusion_seconds += timer.Seconds();
   };
-  mvs::PatchMatch patch_match(setup.patch_match);
+  mvs::PatchMatch patch_match(options.patch_match);
   std::unique_ptr<refine::GraphRefiner> refiner;
-  if (setup.patch_match.refine) {
-    refiner = std::make_unique<refine::GraphRefiner>(setup.refine);
+  if (options.patch_match.refine) {
+    refiner = std::make_unique<refine::GraphRefiner>(options.refine);
     patch_match.SetRefiner(refiner.get());
   }
   if (shard.num_computed() > 0) {
     Progress progress(StrCat("rank ", rank, " PatchMatch"), shard.num_computed());
     SequenceFrameSource frames(part);
-    const auto seeds = sensors::MakeSeedFunction(*setup.provider, part);
+    mvs::PatchMatch::SeedFunction seeds;
+    if (options.seeds && options.seeds->GivesSeeds())
+      seeds = sensors::MakeSeedFunction(*options.seeds, part);
     patch_match.Run(
         frames,
         [&](int i, DepthNormalMaps&& maps) {
@@ -215,7 +219,7 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
             pending.push_back(frame);
           }
         },
-        setup.provider->GivesSeeds() ? seeds : nullptr);
+        seeds);
     progress.Finish();
   }
   report.patch_match_seconds = patch_match.stats().total;

@@ -6,87 +6,15 @@
 #include <stdexcept>
 
 #include "urbanmvs/core/log.h"
-#include "urbanmvs/mvs/source_views.h"
 
 namespace urbanmvs::distributed {
 
-int PatchMatchReach(const mvs::PatchMatchOptions& options) {
-  const int chain =
-      options.num_geom_iterations > 0 ? options.num_scales * options.num_geom_iterations : 0;
-  return options.max_source_offset * (chain + 1);
-}
-
-int PatchMatchChain(const mvs::PatchMatchOptions& options) {
-  return options.num_geom_iterations > 0 ? options.num_scales * options.num_geom_iterations : 0;
-}
-
-std::vector<FrameDependency> PatchMatchDependencies(const std::vector<Pose>& poses,
-                                                    const mvs::PatchMatchOptions& options) {
-  const std::vector<mvs::SourceSelection> selection = mvs::SelectSourceViews(poses, options);
-  std::vector<FrameDependency> out(selection.size());
-  for (size_t i = 0; i < selection.size(); ++i) {
-    out[i].sources = selection[i].sources;
-    // The search stops at the candidate that completes the sources; short of them it saw every
-    // frame within max_source_offset.
-    const std::vector<int>& s = selection[i].sources;
-    out[i].search_radius = static_cast<int>(s.size()) >= options.num_sources
-                               ? std::abs(s.back() - static_cast<int>(i))
-                               : options.max_source_offset;
-  }
-  return out;
-}
-
-std::pair<int, int> ComputeRange(const std::vector<FrameDependency>& dependencies, int begin,
-                                 int end, int chain) {
-  const int n = static_cast<int>(dependencies.size());
-  if (chain < 0) {
-    throw std::invalid_argument(StrCat("ComputeRange: chain is ", chain, ", must be >= 0"));
-  }
-  if (begin < 0 || end > n || begin > end) {
-    throw std::invalid_argument(
-        StrCat("ComputeRange: block [", begin, ", ", end, ") is not within the ", n, " frames"));
-  }
-  for (int i = 0; i < n; ++i) {
-    for (int s : dependencies[i].sources) {
-      if (s < 0 || s >= n) {
-        throw std::invalid_argument(
-            StrCat("ComputeRange: source ", s, " of frame ", i, " is outside the ", n, " frames"));
-      }
-    }
-  }
-  if (begin == end) return {begin, end};
-  // [lo, hi]: the hull of the frames whose maps the block's frames read, link by link.
-  int lo = begin, hi = end - 1;
-  for (int link = 0; link < chain; ++link) {
-    int new_lo = lo, new_hi = hi;
-    for (int f = lo; f <= hi; ++f) {
-      for (int s : dependencies[f].sources) {
-        new_lo = std::min(new_lo, s);
-        new_hi = std::max(new_hi, s);
-      }
-    }
-    if (new_lo == lo && new_hi == hi) break;
-    lo = new_lo;
-    hi = new_hi;
-  }
-  int compute_begin = lo, compute_end = hi + 1;
-  for (int f = lo; f <= hi; ++f) {
-    compute_begin = std::min(compute_begin, std::max(0, f - dependencies[f].search_radius));
-    compute_end = std::max(compute_end, std::min(n, f + dependencies[f].search_radius + 1));
-    for (int s : dependencies[f].sources) {
-      compute_begin = std::min(compute_begin, s);
-      compute_end = std::max(compute_end, s + 1);
-    }
-  }
-  return {compute_begin, compute_end};
-}
-
-std::vector<Shard> PlanShards(const std::vector<FrameDependency>& dependencies, int num_ranks,
+std::vector<Shard> PlanShards(const std::vector<mvs::FrameDependency>& dependencies, int num_ranks,
                               int chain) {
   std::vector<Shard> shards = PlanShards(static_cast<int>(dependencies.size()), num_ranks, 0);
   for (Shard& shard : shards) {
     const auto [compute_begin, compute_end] =
-        ComputeRange(dependencies, shard.begin, shard.end, chain);
+        mvs::ComputeRange(dependencies, shard.begin, shard.end, chain);
     shard.compute_begin = compute_begin;
     shard.compute_end = compute_end;
   }

@@ -6,8 +6,8 @@
 // a halo on each side, so that every owned frame's depth and normal maps equal those of a run over
 // the whole sequence (PatchMatch draws its random numbers by frame number, so a frame's maps depend
 // only on the frames it reads). The halo is either the bound PatchMatchReach, from the options
-// alone, or the frames the sources PatchMatch will select truly reach (PatchMatchDependencies, from
-// the poses; usually far fewer: sources are the nearest frames, i +- 1, i +- 2, unless the car
+// alone, or the frames the sources PatchMatch will select truly reach (mvs::PatchMatchDependencies,
+// from the poses; usually far fewer: sources are the nearest frames, i +- 1, i +- 2, unless the car
 // stops). Frames outside the owned block are computed and discarded.
 //
 // Fusion needs no halo: its state (the window's maps and used-pixel masks, fusion::StreamingFusion
@@ -28,36 +28,9 @@
 
 #include "urbanmvs/core/pose.h"
 #include "urbanmvs/mvs/patch_match_options.h"
+#include "urbanmvs/mvs/source_views.h"  // PatchMatchDependencies, ComputeRange
 
 namespace urbanmvs::distributed {
-
-// Frames on either side of a frame that PatchMatch reads to compute its maps (the dependency
-// reach). With N_geom > 0 geometric passes per level at L levels: the final maps of frame i read
-// the maps of the previous pass of its sources (at most max_source_offset frames away), L * N_geom
-// times in a chain (photometric stages read only the sources' images, and the upsampling reads the
-// frame's own coarser maps); the frames at the end of that chain need their own sources' images,
-// and a frame's source selection looks at every frame within max_source_offset (near the ends of a
-// sequence the search shifts inwards). So reach = max_source_offset * (L * N_geom + 1); without
-// geometric passes it is max_source_offset.
-int PatchMatchReach(const mvs::PatchMatchOptions& options);
-
-// The longest chain of frames reading each other's maps: one link per geometric stage,
-// num_scales * num_geom_iterations.
-int PatchMatchChain(const mvs::PatchMatchOptions& options);
-
-// What PatchMatch reads for one frame of a sequence.
-struct FrameDependency {
-  std::vector<int> sources;  // the frames whose maps and images it reads (positions)
-  // The source search looked at frames within this distance: the selection is the same in any
-  // block of frames that holds them (the distance of the last source when all num_sources were
-  // found, else max_source_offset).
-  int search_radius = 0;
-};
-
-// The dependencies of every frame, from the source selection PatchMatch makes on these poses
-// (mvs::SelectSourceViews over the whole sequence).
-std::vector<FrameDependency> PatchMatchDependencies(const std::vector<Pose>& poses,
-                                                    const mvs::PatchMatchOptions& options);
 
 struct Shard {
   int rank = 0;
@@ -74,20 +47,12 @@ struct Shard {
 // still own tiles). Throws std::invalid_argument for num_frames < 0, num_ranks < 1 or reach < 0.
 std::vector<Shard> PlanShards(int num_frames, int num_ranks, int reach);
 
-// The frames [first, last) PatchMatch must run on so that the maps of the frames [begin, end) equal
-// those of a run over the whole sequence: starting from the block, `chain` times the block grows to
-// hold the sources of its frames, and finally to hold every frame within the search radius of its
-// frames. An empty block gives itself. Throws std::invalid_argument for chain < 0, a block outside
-// the sequence or a source outside it. (Also what a resumed `reconstruct` re-estimates.)
-std::pair<int, int> ComputeRange(const std::vector<FrameDependency>& dependencies, int begin,
-                                 int end, int chain);
-
 // The same blocks of owned frames, with the halo the dependencies need: starting from the owned
 // block, `chain` times the block grows to hold the sources of its frames (each link reads the
 // sources' maps of the stage before), and finally to hold every frame within the search radius of
 // its frames (their source selection and the sources' images). Throws std::invalid_argument for
 // num_ranks < 1, chain < 0 or a source outside the sequence.
-std::vector<Shard> PlanShards(const std::vector<FrameDependency>& dependencies, int num_ranks,
+std::vector<Shard> PlanShards(const std::vector<mvs::FrameDependency>& dependencies, int num_ranks,
                               int chain);
 
 // The rank that owns tile (x, y): deterministic (the same on every rank and in every run), total

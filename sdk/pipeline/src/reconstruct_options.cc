@@ -1,0 +1,43 @@
+#include "urbanmvs/pipeline/reconstruct_options.h"
+
+#include "urbanmvs/core/log.h"
+
+namespace urbanmvs::pipeline {
+
+bool ReconstructOptions::Check(std::string* section, std::string* error) const {
+  auto fail = [&](const char* name) {
+    *section = name;
+    return false;
+  };
+  if (!dataset.Check(error)) return fail("dataset");
+  if (!patch_match.Check(error)) return fail("patch_match");
+  if (!refine.Check(error)) return fail("refine");
+  if (!fusion.Check(error)) return fail("fusion");
+  if (!map.Check(error)) return fail("map");
+  if (checkpoint_every < 1) {
+    *error = StrCat("checkpoint_every: must be >= 1 (is ", checkpoint_every, ")");
+    return fail("pipeline");
+  }
+  return true;
+}
+
+const std::vector<std::string>& ReconstructSections() {
+  static const std::vector<std::string> sections = {"dataset", "patch_match", "refine",
+                                                    "fusion",  "map",         "seeds"};
+  return sections;
+}
+
+ReconstructOptions ReadReconstructOptions(const io::Config& config,
+                                          const std::string& seed_provider) {
+  ReconstructOptions o;
+  config.Read("dataset", &o.dataset);
+  config.Read("patch_match", &o.patch_match);
+  config.Read("refine", &o.refine);
+  config.Read("fusion", &o.fusion);
+  config.Read("map", &o.map);
+  o.seeds = seed_provider.empty() ? sensors::CreateSeedProvider(config)
+                                  : sensors::CreateSeedProvider(seed_provider, config);
+  return o;
+}
+
+}  // namespace urbanmvs::pipeline

@@ -1,0 +1,193 @@
+#include "urbanmvs/pipeline/reconstructor.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "run_identity.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/fusion/streaming_fusion.h"
+#include "urbanmvs/io/dataset.h"
+#include "urbanmvs/io/file_io.h"
+#include "urbanmvs/map/map_frame.h"
+#include "urbanmvs/mvs/source_views.h"
+#include "urbanmvs/refine/graph_refiner.h"
+
+namespace fs = std::filesystem;
+
+namespace urbanmvs::pipeline {
+namespace {
+
+// Unwinds PatchMatch::Run from the result callback (its scheduler rethrows a callback's exception
+// once every worker has stopped) when the caller cancels.
+struct Cancelled {};
+
+ReconstructOptions Checked(ReconstructOptions options) {
+  options.refine.backend = options.patch_match.backend;  // the refiner works on PatchMatch's maps
+  std::string section, error;
+  if (!options.Check(&section, &error)) throw std::invalid_argument(section + "." + error);
+  return options;
+}
+
+}  // namespace
+
+Reconstructor::Reconstructor(ReconstructOptions options) : options_(Checked(std::move(options))) {}
+
+Sequence Reconstructor::Load(const std::string& path, bool load_images) const {
+  return LoadSequence(path, options_, load_images);
+}
+
+Sequence LoadSequence(const std::string& path, const ReconstructOptions& options,
+                      bool load_images) {
+  io::DatasetOptions o = options.dataset;
+  if (options.seeds && options.seeds->NeedsScans()) o.load_scans = true;
+  if (options.seeds && options.seeds->NeedsRightCamera()) o.load_right = true;
+  // The stereo partner as a PatchMatch source where the recording has one.
+  if (options.patch_match.stereo_source && io::HasRightCamera(path, o)) o.load_right = true;
+  o.load_images = o.load_images && load_images;
+  if (!load_images) o.load_scans = o.load_right = false;
+  Sequence sequence = io::ReadDataset(path, o);
+  if (sequence.frames.empty()) throw InputError(path, "no frames in the requested range");
+  return sequence;
+}
+
+ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string& map_dir,
+                                     const std::string& source, bool resume,
+                                     const ReconstructCallbacks& callbacks) {
+  if (sequence.frames.empty()) throw InputError(source, "no frames to reconstruct");
+  ReconstructReport report;
+  const int n = sequence.size();
+  report.frames = n;
+
+  // --- Map ---------------------------------------------------------------------------------------
+  const fs::path out = map_dir;
+  const std::string identity = internal::RunIdentity(source, sequence);
+  if (resume) internal::CheckResumedRun(map_dir, identity);
+  map::TileMap tile_map(map_dir, options_.map, map::LocalMapFrame(options_.map.world_up),
+                        resume ? map::OpenMode::kResume : map::OpenMode::kCreate);
+  if (!resume || !fs::exists(out / internal::kRunFile))
+    io::WriteFileAtomically((out / internal::kRunFile).string(), identity);
+  const int resume_from = std::min(n, tile_map.next_frame());
+  report.first_fused = resume_from;
+  if (resume_from >= n && tile_map.resumed()) {
+    LogInfo(StrCat("reconstruct: ", map_dir, " already holds all ", n, " frames"));
+  }
+
+  // --- PatchMatch + refiner + fusion -------------------------------------------------------------
+  mvs::PatchMatch patch_match(options_.patch_match);
+  std::unique_ptr<refine::GraphRefiner> refiner;
+  if (options_.patch_match.refine) {
+    refiner = std::make_unique<refine::GraphRefiner>(options_.refine);
+    patch_match.SetRefiner(refiner.get());
+  }
+  fusion::StreamingFusion fusion(options_.fusion);
+  if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());
+
+  // A resumed run re-estimates the frames whose maps the remaining ones depend on (each geometric
+  // pass reads the sources' maps of the pass before; the sources come from the poses, so a stop
+  // reaches further back) and fuses only the frames not yet in the map. Random numbers are keyed by
+  // frame number: the maps are the same as in an uninterrupted run.
+  int first = 0;
+  if (resume_from > 0 && resume_from < n) {
+    std::vector<Pose> poses;
+    for (const Frame& f : sequence.frames) poses.push_back(f.T_world_camera);
+    first = mvs::ComputeRange(mvs::PatchMatchDependencies(poses, options_.patch_match), resume_from,
+                              n, mvs::PatchMatchChain(options_.patch_match))
+                .first;
+  }
+  const Sequence part = SubSequence(sequence, first, n);
+  SequenceFrameSource frames(part);
+  mvs::PatchMatch::SeedFunction seeds;
+  if (options_.seeds && options_.seeds->GivesSeeds())
+    seeds = sensors::MakeSeedFunction(*options_.seeds, part);
+
+  auto insert = [&](std::vector<fusion::FusedBatch>&& batches) {
+    for (fusion::FusedBatch& b : batches) {
+      report.points += b.cloud.size();
+      if (callbacks.on_points) callbacks.on_points(b.cloud);
+      tile_map.Insert(b.cloud);
+    }
+  };
+  // Test hook: URBANMVS_TEST_EXIT_AFTER_CHECKPOINT=K ends the process (exit status 75, no clean-up)
+  // right after its K-th checkpoint, as a crash there would; tests resume the map and compare.
+  const char* exit_hook = std::getenv("URBANMVS_TEST_EXIT_AFTER_CHECKPOINT");
+  const int exit_after_checkpoint = exit_hook != nullptr ? std::atoi(exit_hook) : 0;
+  int checkpoints = 0;
+  const int to_fuse = n - resume_from;
+  if (first < n && resume_from < n) {
+    try {
+      patch_match.Run(
+          frames,
+          [&](int i, DepthNormalMaps&& maps) {
+            const int frame = first + i;
+            if (frame < resume_from) return;
+            if (callbacks.on_depth) callbacks.on_depth(frame, maps);
+            insert(fusion.Push(frame, part.frames[i], std::move(maps)));
+            ++report.fused_frames;
+            if (callbacks.on_progress) callbacks.on_progress(report.fused_frames, to_fuse);
+            // Read after on_progress, so that a cancel from there takes effect at this frame.
+            const bool cancel =
+                frame + 1 < n && callbacks.cancel != nullptr && callbacks.cancel->load();
+            if (cancel || (frame + 1) % options_.checkpoint_every == 0) {
+              tile_map.Checkpoint(frame + 1, fusion.SaveState());
+              if (++checkpoints == exit_after_checkpoint) std::_Exit(75);
+            }
+            if (cancel) throw Cancelled{};
+          },
+          seeds);
+    } catch (const Cancelled&) {
+      report.cancelled = true;
+    }
+  }
+  report.patch_match = patch_match.stats();
+  report.fusion_seconds = fusion.stats().seconds;
+  if (report.cancelled) {
+    LogInfo(StrCat("reconstruct: cancelled after frame ", resume_from + report.fused_frames - 1,
+                   "; the map in ", map_dir, " resumes from there"));
+    report.map = tile_map.stats();
+    report.tiles = tile_map.Tiles().size();
+    return report;
+  }
+  insert(fusion.Finish());
+  if (resume_from < n && report.patch_match.frames == 0) {
+    throw InputError(source, NothingReconstructed(options_.patch_match, n - resume_from));
+  }
+  if (resume_from < n && report.points == 0) {
+    LogWarning(StrCat("reconstruct: 0 fused points: no pixel was seen consistently by ",
+                      "fusion.min_views source views (check the poses, the depth range and the "
+                      "fusion section of the config)"));
+  }
+  tile_map.Finalize(n);
+  report.fusion_seconds = fusion.stats().seconds;
+  report.complete = true;
+  report.map = tile_map.stats();
+  report.tiles = tile_map.Tiles().size();
+  return report;
+}
+
+Sequence SubSequence(const Sequence& sequence, int begin, int end) {
+  Sequence part;
+  part.source = sequence.source;
+  part.T_camera_lidar = sequence.T_camera_lidar;
+  part.has_lidar_extrinsic = sequence.has_lidar_extrinsic;
+  for (int i = begin; i < end; ++i) {
+    part.frames.push_back(sequence.frames[i]);
+    if (sequence.HasRight()) part.right_frames.push_back(sequence.right_frames[i]);
+    if (sequence.HasScans()) part.scans.push_back(sequence.scans[i]);
+  }
+  return part;
+}
+
+std::string NothingReconstructed(const mvs::PatchMatchOptions& patch_match, int frames) {
+  return StrCat("no frame could be reconstructed: none of the ", frames,
+                " frame(s) has a source view at least patch_match.min_baseline ",
+                patch_match.min_baseline, " m away within ", patch_match.max_source_offset,
+                " frames (a single frame, or a car that does not move)");
+}
+
+}  // namespace urbanmvs::pipeline

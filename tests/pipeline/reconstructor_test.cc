@@ -1,0 +1,169 @@
+// The Reconstructor on a small synthetic street (CPU): what its callbacks report, a cancelled run
+// that resumes to the same map as an uninterrupted one, and the errors of bad options and of a
+// resume over other frames.
+#include "urbanmvs/pipeline/reconstructor.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include "test_data.h"
+#include "urbanmvs/core/error.h"
+#include "urbanmvs/sim/synthetic_street.h"
+
+namespace fs = std::filesystem;
+
+namespace urbanmvs::pipeline {
+namespace {
+
+const Sequence& Street() {
+  static const Sequence sequence = [] {
+    sim::SyntheticStreetOptions o;
+    o.width = 160;
+    o.height = 64;
+    o.num_frames = 7;
+    o.render_right = false;
+    o.keypoints_per_frame = 0;
+    return sim::GenerateStreet(o).sequence;
+  }();
+  return sequence;
+}
+
+ReconstructOptions SmallRun() {
+  ReconstructOptions o;
+  o.patch_match.backend = mvs::Backend::kCpu;
+  o.patch_match.num_scales = 2;
+  o.patch_match.num_geom_iterations = 1;
+  o.patch_match.num_sources = 2;
+  o.patch_match.num_threads = 2;
+  o.refine.num_iterations = 10;
+  o.fusion.num_threads = 1;
+  o.checkpoint_every = 2;
+  return o;
+}
+
+std::vector<map::TileCloud> ReadMap(const std::string& dir) {
+  const map::MapReader reader(dir);
+  EXPECT_TRUE(reader.complete()) << dir;
+  std::vector<map::TileCloud> tiles;
+  for (const map::TileId& id : reader.Tiles()) tiles.push_back(reader.ReadTile(id));
+  return tiles;
+}
+
+// Voxel for voxel; returns the points the map holds.
+int64_t ExpectSameMap(const std::vector<map::TileCloud>& a, const std::vector<map::TileCloud>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  int64_t points = 0;
+  for (size_t t = 0; t < std::min(a.size(), b.size()); ++t) {
+    EXPECT_EQ(a[t].id, b[t].id);
+    EXPECT_EQ(a[t].counts, b[t].counts) << "tile " << t;
+    EXPECT_EQ(a[t].cloud.points, b[t].cloud.points) << "tile " << t;
+    points += a[t].TotalCount();
+  }
+  return points;
+}
+
+TEST(ReconstructorTest, CallbacksSeeEveryFrameInOrderAndEveryFusedPoint) {
+  const std::string dir = testing::TempDir("reconstructor_callbacks");
+  Reconstructor reconstructor(SmallRun());
+  std::vector<int> depth_frames, progress;
+  size_t points_seen = 0;
+  ReconstructCallbacks callbacks;
+  callbacks.on_depth = [&](int frame, const DepthNormalMaps& maps) {
+    depth_frames.push_back(frame);
+    EXPECT_EQ(maps.depth.width(), 160);
+    EXPECT_EQ(maps.depth.height(), 64);
+  };
+  callbacks.on_progress = [&](int done, int total) {
+    EXPECT_EQ(total, 7);
+    progress.push_back(done);
+  };
+  callbacks.on_points = [&](const PointCloud& cloud) { points_seen += cloud.size(); };
+  const ReconstructReport report = reconstructor.Run(Street(), dir, "street", false, callbacks);
+
+  EXPECT_EQ(depth_frames, (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(progress, (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_TRUE(report.complete);
+  EXPECT_FALSE(report.cancelled);
+  EXPECT_EQ(report.frames, 7);
+  EXPECT_EQ(report.fused_frames, 7);
+  EXPECT_EQ(report.patch_match.frames, 7);
+  EXPECT_GT(report.points, 1000u);
+  EXPECT_EQ(points_seen, report.points);
+  EXPECT_EQ(report.map.points_inserted, static_cast<int64_t>(report.points));
+  EXPECT_GT(report.tiles, 0u);
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "run.txt"));
+  EXPECT_EQ(ReadMap(dir).size(), report.tiles);
+}
+
+TEST(ReconstructorTest, ACancelledRunResumesToTheSameMap) {
+  const std::string whole = testing::TempDir("reconstructor_whole");
+  const std::string parts = testing::TempDir("reconstructor_cancelled");
+  Reconstructor reconstructor(SmallRun());
+  reconstructor.Run(Street(), whole, "street");
+
+  // Cancelled after the fifth frame, between two of the regular checkpoints (every 2 frames): the
+  // cancel writes its own.
+  std::atomic<bool> cancel{false};
+  ReconstructCallbacks callbacks;
+  callbacks.cancel = &cancel;
+  callbacks.on_progress = [&](int done, int) {
+    if (done == 5) cancel = true;
+  };
+  const ReconstructReport first = reconstructor.Run(Street(), parts, "street", false, callbacks);
+  EXPECT_TRUE(first.cancelled);
+  EXPECT_FALSE(first.complete);
+  EXPECT_EQ(first.fused_frames, 5);
+  EXPECT_FALSE(map::MapReader(parts).complete());
+  EXPECT_EQ(map::MapReader(parts).next_frame(), 5);
+
+  std::vector<int> depth_frames;
+  ReconstructCallbacks resumed;
+  resumed.on_depth = [&](int frame, const DepthNormalMaps&) { depth_frames.push_back(frame); };
+  const ReconstructReport second = reconstructor.Run(Street(), parts, "street", true, resumed);
+  EXPECT_TRUE(second.complete);
+  EXPECT_EQ(second.first_fused, 5);
+  EXPECT_EQ(second.fused_frames, 2);
+  EXPECT_EQ(depth_frames, (std::vector<int>{5, 6}));  // re-estimated frames are not reported
+  EXPECT_GT(ExpectSameMap(ReadMap(parts), ReadMap(whole)), 1000);
+}
+
+TEST(ReconstructorTest, BadOptionsNameTheSectionAndTheKey) {
+  ReconstructOptions o = SmallRun();
+  o.fusion.min_views = 0;
+  try {
+    Reconstructor reconstructor(o);
+    FAIL() << "accepted fusion.min_views 0";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("fusion.min_views"), std::string::npos) << e.what();
+  }
+  o = SmallRun();
+  o.checkpoint_every = 0;
+  EXPECT_THROW(Reconstructor{o}, std::invalid_argument);
+}
+
+TEST(ReconstructorTest, RefusesToResumeOverOtherFramesAndToOverwriteAMap) {
+  const std::string dir = testing::TempDir("reconstructor_refuses");
+  Reconstructor reconstructor(SmallRun());
+  std::atomic<bool> cancel{true};
+  ReconstructCallbacks callbacks;
+  callbacks.cancel = &cancel;
+  EXPECT_TRUE(reconstructor.Run(Street(), dir, "street", false, callbacks).cancelled);
+
+  Sequence fewer = SubSequence(Street(), 0, 5);
+  try {
+    reconstructor.Run(fewer, dir, "street", true);
+    FAIL() << "resumed a map of 7 frames with 5";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.txt"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(reconstructor.Run(Street(), dir, "street", false), InputError);
+  // What was checkpointed is still there and resumes.
+  EXPECT_TRUE(reconstructor.Run(Street(), dir, "street", true).complete);
+}
+
+}  // namespace
+}  // namespace urbanmvs::pipeline
