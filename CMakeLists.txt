@@ -8,6 +8,11 @@ set(URBANMVS_WITH_CUDA AUTO CACHE STRING "Build the CUDA backend: AUTO (when nvc
 set_property(CACHE URBANMVS_WITH_CUDA PROPERTY STRINGS AUTO ON OFF)
 option(URBANMVS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(URBANMVS_BUILD_EXPORT "Build the PCL-based map export (PCD/PLY through pcl_io)" ON)
+# Binaries that travel to machines of another distribution (the GPU machines: other libjpeg, yaml-cpp, no OpenCV)
+# link the third-party archives (libpng, libjpeg, zlib, yaml-cpp, OpenCV with LAPACK/BLAS) where they exist.
+# Off by default, as a distribution package links; that build has no Python module (Debian's static archives are
+# not position-independent).
+option(URBANMVS_STATIC_DEPS "Link third-party libraries statically where their archives exist (binaries for other machines)" OFF)
 option(URBANMVS_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; instruments every target)" OFF)
 set(URBANMVS_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (see cmake/UrbanMVSSanitizers.cmake)")
 
@@ -66,15 +71,17 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # Layers, bottom to top (README: "Layers")
 # ---------------------------------------------------------------------------------------------
+if(URBANMVS_BUILD_TESTS)
+  enable_testing()  # before the layers: python/ registers its pytest suite with ctest
+endif()
 add_subdirectory(sdk)       # core -> io -> sim/eval -> mvs -> refine -> fusion -> map, export (leaf)
-foreach(dir sensors calib examples)
+foreach(dir sensors calib examples python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
 
 if(URBANMVS_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(URBANMVS_BUILD_FUZZERS)

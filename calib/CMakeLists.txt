@@ -15,7 +15,7 @@ urbanmvs_add_library(calib
 
 # The same yaml-cpp as io: its static archive where io links it (the GPU machines have another
 # yaml-cpp), else the shared library.
-if(URBANMVS_IO_STATIC_DEPS AND URBANMVS_YAML_CPP_STATIC)
+if(URBANMVS_STATIC_DEPS AND URBANMVS_YAML_CPP_STATIC)
   target_link_libraries(urbanmvs_calib PRIVATE ${URBANMVS_YAML_CPP_STATIC})
 else()
   target_link_libraries(urbanmvs_calib PRIVATE yaml-cpp)

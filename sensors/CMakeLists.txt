@@ -11,6 +11,7 @@ urbanmvs_add_library(sensors
     src/lidar_provider.cc
     src/none_provider.cc
     src/random.cc
+    src/sample_provider.cc
     src/registry.cc
     src/seed_provider.cc
     src/seed_only.cc
@@ -24,14 +25,13 @@ urbanmvs_add_library(sensors
     src/triangulation.cc
   PUBLIC_DEPS urbanmvs::core urbanmvs::io urbanmvs::eval urbanmvs::mvs)
 
-# OpenCV. The GPU machines run another distribution without OpenCV, so by default its static archives are
-# linked (with the reference LAPACK/BLAS and the Fortran runtime they need). What stays shared is libtbb and
-# libGLX (no static archives exist): ../shared/tools/bundle-for-device packs them with the executables (see
-# sensors/README.md, "Running on another machine").
-option(URBANMVS_SENSORS_STATIC_OPENCV "Link OpenCV (and LAPACK/BLAS) statically into sensors where the archives exist" ON)
+# OpenCV: Debian's shared libraries by default. The GPU machines run another distribution without OpenCV:
+# URBANMVS_STATIC_DEPS links its static archives instead (with the reference LAPACK/BLAS and the Fortran runtime
+# they need); what stays shared is libtbb and libGLX (no static archives exist), which
+# ../shared/tools/bundle-for-device packs with the binaries (see sensors/README.md, "Running on another machine").
 set(sensors_opencv_modules calib3d video features2d flann imgproc core)
 set(sensors_opencv_libs ${OpenCV_LIBS})
-if(URBANMVS_SENSORS_STATIC_OPENCV)
+if(URBANMVS_STATIC_DEPS)
   set(static_ok ON)
   set(static_archives)
   foreach(module ${sensors_opencv_modules})

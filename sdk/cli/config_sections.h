@@ -1,6 +1,4 @@
-// The top-level sections of a UrbanMVS config (configs/default.yaml documents each). One file
-// configures every command; a command reads the sections it needs, checks their keys, and leaves
-// the others to the commands that read them: io::Config::CheckNoUnusedKeys(ConfigSections()).
+// The config's sections (pipeline::ConfigSections) and the errors of options read from a config.
 #pragma once
 
 #include <string>
@@ -9,15 +7,11 @@
 #include "args.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/io/config.h"
+#include "urbanmvs/pipeline/config_sections.h"
 
 namespace urbanmvs::cli {
 
-inline const std::vector<std::string>& ConfigSections() {
-  static const std::vector<std::string> sections = {"dataset", "patch_match", "refine",
-                                                    "seeds",   "fusion",      "map",
-                                                    "export",  "calib",       "seed_study"};
-  return sections;
-}
+using pipeline::ConfigSections;
 
 // For an Options::Check() that failed with `error` ("key: problem") on `section`: an InputError
 // naming the config file and the key's line where the file sets the key, else (a default or a

@@ -7,10 +7,9 @@ set(io_sources
 
 # The GPU machines run another distribution than the build machine (there: libjpeg.so.8 and yaml-cpp 0.8;
 # here: libjpeg.so.62 and yaml-cpp 0.7), so a binary linked against the shared codecs does not start there.
-# Linking their static archives (a few hundred KB) makes binaries built on io self-contained for them.
-option(URBANMVS_IO_STATIC_DEPS "Link libpng, libjpeg, zlib and yaml-cpp statically into io where their archives exist" ON)
+# URBANMVS_STATIC_DEPS links their static archives (a few hundred KB) to make binaries self-contained for them.
 set(io_codec_libs PNG::PNG JPEG::JPEG yaml-cpp)
-if(URBANMVS_IO_STATIC_DEPS)
+if(URBANMVS_STATIC_DEPS)
   find_library(URBANMVS_PNG_STATIC NAMES libpng16.a libpng.a)
   find_library(URBANMVS_JPEG_STATIC NAMES libjpeg.a)
   find_library(URBANMVS_ZLIB_STATIC NAMES libz.a)

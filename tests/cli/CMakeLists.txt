@@ -1,5 +1,6 @@
 urbanmvs_add_test(configs_test SOURCES configs_test.cc
-  DEPS urbanmvs::io urbanmvs::mvs urbanmvs::refine urbanmvs::fusion urbanmvs::map urbanmvs::export urbanmvs::sensors)
+  DEPS urbanmvs::io urbanmvs::mvs urbanmvs::refine urbanmvs::fusion urbanmvs::map urbanmvs::export urbanmvs::sensors
+    urbanmvs::pipeline)
 # `urbanmvs depth` (the command function compiled with the CLI's flag parser) on a small synthetic street.
 urbanmvs_add_test(depth_command_test
   SOURCES depth_command_test.cc ${PROJECT_SOURCE_DIR}/sdk/cli/depth_command.cc

@@ -8,5 +8,7 @@ if(URBANMVS_BUILD_EXPORT)
     target_link_libraries(export_test PRIVATE $<TARGET_LINKER_FILE:${pcl_target}>)
   endforeach()
   target_include_directories(export_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  # The config's section list (header-only) that export_command.cc checks against.
+  target_include_directories(export_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/pipeline/include)
   target_compile_definitions(export_test PRIVATE ${PCL_DEFINITIONS})
 endif()

@@ -27,8 +27,9 @@ urbanmvs_add_fuzzer(ply_fuzzer DEPS urbanmvs::io)
 urbanmvs_add_fuzzer(image_fuzzer DEPS urbanmvs::io)
 urbanmvs_add_fuzzer(depth_map_fuzzer DEPS urbanmvs::io)
 urbanmvs_add_fuzzer(config_fuzzer DEPS urbanmvs::io urbanmvs::map urbanmvs::fusion urbanmvs::calib)
-# The CLI's list of config sections (a header of the CLI, not of a library).
-target_include_directories(config_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/sdk/cli)
+# The CLI's list of config sections (headers of the CLI and of the pipeline, nothing to link).
+target_include_directories(config_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/sdk/cli
+  ${PROJECT_SOURCE_DIR}/sdk/pipeline/include)
 urbanmvs_add_fuzzer(map_manifest_fuzzer DEPS urbanmvs::map)
 find_package(ZLIB REQUIRED)
 urbanmvs_add_fuzzer(tile_chunk_fuzzer DEPS urbanmvs::map ZLIB::ZLIB)

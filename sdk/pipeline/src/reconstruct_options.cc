@@ -21,12 +21,6 @@ bool ReconstructOptions::Check(std::string* section, std::string* error) const {
   return true;
 }
 
-const std::vector<std::string>& ReconstructSections() {
-  static const std::vector<std::string> sections = {"dataset", "patch_match", "refine",
-                                                    "fusion",  "map",         "seeds"};
-  return sections;
-}
-
 ReconstructOptions ReadReconstructOptions(const io::Config& config,
                                           const std::string& seed_provider) {
   ReconstructOptions o;

@@ -17,6 +17,7 @@
 #include "urbanmvs/io/dataset.h"
 #include "urbanmvs/map/tile_map_options.h"
 #include "urbanmvs/mvs/patch_match_options.h"
+#include "urbanmvs/pipeline/config_sections.h"
 #include "urbanmvs/refine/graph_refiner.h"
 #include "urbanmvs/sensors/seed_provider.h"
 
@@ -38,9 +39,6 @@ struct ReconstructOptions {
   // "pipeline" for checkpoint_every) and *error its Check() message ("key: problem").
   bool Check(std::string* section, std::string* error) const;
 };
-
-// The config sections ReadReconstructOptions reads.
-const std::vector<std::string>& ReconstructSections();
 
 // Reads the sections of `config` into options; the seed provider is `seed_provider` if given,
 // else the config's seeds.provider ("none" when absent), with its options from seeds.<name>. Does
