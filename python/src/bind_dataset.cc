@@ -4,6 +4,7 @@
 
 #include "common.h"
 #include "urbanmvs/io/dataset.h"
+#include "urbanmvs/sensors/seed_study.h"  // DownsampleSequence
 #include "urbanmvs/sim/synthetic_street.h"
 
 namespace urbanmvs::python {
@@ -105,6 +106,20 @@ void BindDataset(py::module_& m) {
       py::arg("camera") = 2, py::arg("load_images") = true, py::arg("grey") = false,
       py::arg("load_right") = false, py::arg("load_scans") = false,
       "Reads a KITTI odometry / raw recording or a COLMAP model (the format is recognised).");
+
+  m.def(
+      "downsample",
+      [](const Sequence& sequence, int factor) {
+        try {
+          py::gil_scoped_release release;
+          return sensors::DownsampleSequence(sequence, factor);
+        } catch (const std::invalid_argument& e) {
+          throw py::value_error(e.what());
+        }
+      },
+      py::arg("sequence"), py::arg("factor"),
+      "The sequence at 1 / factor resolution (1, 2, 4 or 8): images, masks, stereo partners and "
+      "cameras; poses and scans kept. For CPU runs.");
 
   m.def(
       "synthetic_street",

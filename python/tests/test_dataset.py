@@ -25,6 +25,16 @@ def test_synthetic_street_frames_are_views_of_the_images(street):
     assert sequence.has_scans and sequence.scan(0).shape[1] == 4
 
 
+def test_downsample_halves_images_and_cameras(street):
+    sequence, _ = street
+    half = urbanmvs.downsample(sequence, 2)
+    assert half[0].image.shape == (32, 80, 3)
+    assert half[0].K[0, 0] == pytest.approx(sequence[0].K[0, 0] / 2, rel=0.02)
+    assert np.allclose(half[3].pose, sequence[3].pose)
+    with pytest.raises(ValueError, match="factor"):
+        urbanmvs.downsample(sequence, 3)
+
+
 def test_kitti_odometry_04_frames_poses_and_scans():
     sequence = urbanmvs.read_dataset(data_path("kitti_odometry_04"), first_frame=3, last_frame=5,
                                      load_scans=True)
