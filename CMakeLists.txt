@@ -75,7 +75,7 @@ if(URBANMVS_BUILD_TESTS)
   enable_testing()  # before the layers: python/ registers its pytest suite with ctest
 endif()
 add_subdirectory(sdk)       # core -> io -> sim/eval -> mvs -> refine -> fusion -> map, export (leaf)
-foreach(dir sensors calib examples python)
+foreach(dir sensors calib studies examples python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

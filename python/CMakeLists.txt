@@ -25,7 +25,7 @@ pybind11_add_module(urbanmvs_python MODULE NO_EXTRAS
 set_target_properties(urbanmvs_python PROPERTIES OUTPUT_NAME urbanmvs
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(urbanmvs_python PRIVATE urbanmvs::pipeline urbanmvs::eval urbanmvs::sim
-  urbanmvs::sensors urbanmvs::map urbanmvs::io urbanmvs::refine urbanmvs::mvs)
+  urbanmvs::sensors urbanmvs::studies urbanmvs::map urbanmvs::io urbanmvs::refine urbanmvs::mvs)
 urbanmvs_set_warnings(urbanmvs_python)
 message(STATUS "UrbanMVS: Python module ON (${Python_EXECUTABLE}, pybind11 ${pybind11_VERSION})")
 

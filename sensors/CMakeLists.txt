@@ -1,6 +1,6 @@
-# Seed providers (SLAM keypoints, the built-in KLT tracker, LiDAR Delaunay planes, stereo SGBM), the seed-quality
-# controls and the seed study. Sits on core, io (COLMAP/PLY readers, config), eval (occlusion filter, metrics,
-# scan split) and mvs (the study runs PatchMatch); OpenCV does the corner tracking and the stereo matching.
+# Seed providers (SLAM keypoints, the built-in KLT tracker, LiDAR Delaunay planes, stereo SGBM, samples the caller
+# holds) and the seed-quality controls. Sits on core, io (COLMAP/PLY readers, config) and eval (occlusion filter,
+# metrics); OpenCV does the corner tracking and the stereo matching. The seed study is in studies/.
 urbanmvs_add_library(sensors
   SOURCES
     src/densify.cc
@@ -16,14 +16,12 @@ urbanmvs_add_library(sensors
     src/seed_provider.cc
     src/seed_only.cc
     src/seed_quality.cc
-    src/seed_study.cc
     src/stereo_depth.cc
     src/stereo_provider.cc
-    src/study_plot.cc
     src/tracked_keypoint_provider.cc
     src/triangle_planes.cc
     src/triangulation.cc
-  PUBLIC_DEPS urbanmvs::core urbanmvs::io urbanmvs::eval urbanmvs::mvs)
+  PUBLIC_DEPS urbanmvs::core urbanmvs::io urbanmvs::eval)
 
 # OpenCV: Debian's shared libraries by default. The GPU machines run another distribution without OpenCV:
 # URBANMVS_STATIC_DEPS links its static archives instead (with the reference LAPACK/BLAS and the Fortran runtime

@@ -4,8 +4,8 @@
 
 #include "common.h"
 #include "urbanmvs/io/dataset.h"
-#include "urbanmvs/sensors/seed_study.h"  // DownsampleSequence
 #include "urbanmvs/sim/synthetic_street.h"
+#include "urbanmvs/studies/seed_study.h"  // DownsampleSequence
 
 namespace urbanmvs::python {
 namespace {
@@ -112,7 +112,7 @@ void BindDataset(py::module_& m) {
       [](const Sequence& sequence, int factor) {
         try {
           py::gil_scoped_release release;
-          return sensors::DownsampleSequence(sequence, factor);
+          return studies::DownsampleSequence(sequence, factor);
         } catch (const std::invalid_argument& e) {
           throw py::value_error(e.what());
         }

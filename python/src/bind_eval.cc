@@ -9,7 +9,7 @@
 #include "urbanmvs/eval/lidar_ground_truth.h"
 #include "urbanmvs/pipeline/config_sections.h"
 #include "urbanmvs/refine/graph_refiner.h"
-#include "urbanmvs/sensors/seed_study.h"
+#include "urbanmvs/studies/seed_study.h"
 
 namespace urbanmvs::python {
 namespace {
@@ -29,7 +29,7 @@ py::dict Metrics(const eval::DepthMetrics& m) {
   return d;
 }
 
-py::dict Run(const sensors::SeedStudyRun& r) {
+py::dict Run(const studies::SeedStudyRun& r) {
   py::dict d = Metrics(r.metrics);
   d["provider"] = r.provider;
   d["method"] = r.method;
@@ -86,12 +86,12 @@ void BindEval(py::module_& m) {
          const std::vector<int>& counts, double seed_fraction, const py::object& config,
          const py::object& backend, const py::object& progress) {
         const io::Config c = ToConfig(config);
-        sensors::SeedStudyOptions study;
+        studies::SeedStudyOptions study;
         refine::RefinerOptions refine_options;
         c.Read("patch_match", &study.patch_match);
         c.Read("refine", &refine_options);
         c.Read("seed_study", &study);
-        std::vector<sensors::StudyProvider> list;
+        std::vector<studies::StudyProvider> list;
         for (const std::string& name : providers)
           list.push_back({name, sensors::CreateSeedProvider(name, c)});
         c.CheckNoUnusedKeys(pipeline::ConfigSections());
@@ -110,17 +110,17 @@ void BindEval(py::module_& m) {
           refiner = std::make_unique<refine::GraphRefiner>(refine_options);
           study.refiner = refiner.get();
         }
-        std::vector<sensors::SeedStudyRun> runs;
+        std::vector<studies::SeedStudyRun> runs;
         {
           py::gil_scoped_release release;
-          runs = sensors::RunSeedStudy(sequence, list, study, [&](const sensors::SeedStudyRun& r) {
+          runs = studies::RunSeedStudy(sequence, list, study, [&](const studies::SeedStudyRun& r) {
             py::gil_scoped_acquire gil;
             if (PyErr_CheckSignals() != 0) throw py::error_already_set();
             if (!progress.is_none()) progress(Run(r));
           });
         }
         py::list out;
-        for (const sensors::SeedStudyRun& r : runs) out.append(Run(r));
+        for (const studies::SeedStudyRun& r : runs) out.append(Run(r));
         return out;
       },
       py::arg("sequence"), py::arg("providers") = std::vector<std::string>{"lidar"},

@@ -14,7 +14,7 @@ add_library(urbanmvs_cli_commands OBJECT
   seed_study_command.cc
   ablation_command.cc)
 target_link_libraries(urbanmvs_cli_commands PUBLIC urbanmvs_cli_args urbanmvs::io urbanmvs::sim
-  urbanmvs::eval urbanmvs::mvs urbanmvs::sensors urbanmvs::refine urbanmvs::fusion urbanmvs::map
+  urbanmvs::eval urbanmvs::mvs urbanmvs::sensors urbanmvs::studies urbanmvs::refine urbanmvs::fusion urbanmvs::map
   urbanmvs::pipeline urbanmvs::gpu)
 urbanmvs_set_warnings(urbanmvs_cli_commands)
 

@@ -12,20 +12,17 @@
 
 #include "args.h"
 #include "config_sections.h"
-#include "refiner_setup.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/timer.h"
-#include "urbanmvs/eval/metrics_report.h"
-#include "urbanmvs/eval/sequence_evaluation.h"
 #include "urbanmvs/gpu/device.h"
 #include "urbanmvs/io/config.h"
 #include "urbanmvs/io/dataset.h"
-#include "urbanmvs/mvs/patch_match.h"
-#include "urbanmvs/mvs/source_views.h"
-#include "urbanmvs/refine/graph_refiner.h"
+#include "urbanmvs/mvs/patch_match_options.h"
+#include "urbanmvs/refine/refiner_options.h"
 #include "urbanmvs/sensors/keypoint_provider.h"
 #include "urbanmvs/sensors/seed_provider.h"
+#include "urbanmvs/studies/ablation.h"
 
 namespace fs = std::filesystem;
 
@@ -47,20 +44,6 @@ const char kUsage[] =
     "DATASET/colmap_sparse), GC = the depth-normal consistency term, Ref = the refiner at every "
     "scale.\n"
     "The other parameters come from the config's patch_match: and refine: sections.\n";
-
-struct Row {
-  const char* name;
-  bool ms, kp, gc, ref;
-};
-
-const Row kRows[] = {{"Baseline (ACMP)", false, false, false, false},
-                     {"Baseline + MS + Ref", true, false, false, true},
-                     {"+ MS", true, false, false, false},
-                     {"+ MS + KP", true, true, false, false},
-                     {"+ MS + KP + GC", true, true, true, false},
-                     {"Full (MS + KP + GC + Ref)", true, true, true, true}};
-
-std::string Mark(bool on) { return on ? "yes" : "-"; }
 
 // Throws InputError(path, ...) if `path` cannot be opened for writing; leaves an existing file as
 // it is and no file where there was none.
@@ -114,57 +97,19 @@ int RunAblation(int argc, char** argv) {
   sensors::KeypointSeedOptions kp;
   kp.path = args.Get("keypoints", (fs::path(path) / "colmap_sparse").string());
   std::unique_ptr<sensors::SeedProvider> keypoints = sensors::MakeKeypointSeedProvider(kp);
-  const auto seed_function = sensors::MakeSeedFunction(*keypoints, sequence);
-
-  std::vector<Pose> poses;
-  for (const Frame& f : sequence.frames) poses.push_back(f.T_world_camera);
-  mvs::PatchMatchOptions protocol = base;
-  protocol.num_sources = 4;
-  std::vector<std::vector<int>> sources;
-  for (const auto& s : mvs::SelectSourceViews(poses, protocol)) sources.push_back(s.sources);
 
   const std::string device =
       base.backend == mvs::Backend::kCuda ? gpu::DeviceDescription(0) : "CPU";
+  if (std::string error; !refiner_options.Check(&error)) FailOptions(config, "refine", error);
   std::ostringstream table;
-  table << "| method | MS | KP | GC | Ref | compl | AbsRel | SqRel | RMSE | RMSE log | d<1.25 | "
-           "d<1.25^2 "
-           "| d<1.25^3 | mv compl | mv AbsRel | mv RMSE | ms/frame |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::ostringstream json;
-  json << "{\n  \"dataset\": \"" << path << "\",\n  \"device\": \"" << device
-       << "\",\n  \"rows\": [";
-  for (size_t r = 0; r < std::size(kRows); ++r) {
-    const Row& row = kRows[r];
-    mvs::PatchMatchOptions o = base;
-    o.num_scales = row.ms ? base.num_scales : 1;
-    o.depth_normal_consistency = row.gc;
-    o.refine = row.ref;
-    mvs::PatchMatch pm(o);
-    const std::unique_ptr<refine::GraphRefiner> refiner = MakeRefiner(refiner_options, o, config);
-    pm.SetRefiner(refiner.get());
-    LogInfo(StrCat("ablation: ", row.name));
-    std::vector<DepthNormalMaps> maps = pm.Run(sequence, row.kp ? seed_function : nullptr);
-    std::vector<ImageF> depth;
-    for (DepthNormalMaps& m : maps) depth.push_back(std::move(m.depth));
-    const eval::SequenceEvaluation q = eval::EvaluateSequence(sequence, depth, sources);
-    const eval::DepthMetrics d = q.dense.Mean(), m = q.filtered.Mean();
-    const double ms = 1e3 * pm.stats().total / std::max(1, pm.stats().frames);
-    char line[512];
-    std::snprintf(
-        line, sizeof(line),
-        "| %s | %s | %s | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | "
-        "%.3f | %.3f | %.1f |\n",
-        row.name, Mark(row.ms).c_str(), Mark(row.kp).c_str(), Mark(row.gc).c_str(),
-        Mark(row.ref).c_str(), d.completeness, d.abs_rel, d.sq_rel, d.rmse, d.rmse_log, d.delta1,
-        d.delta2, d.delta3, m.completeness, m.abs_rel, m.rmse, ms);
-    table << line;
-    std::printf("%s", line);
-    eval::EvalReportInfo info;
-    json << (r ? "," : "") << "\n    {\"name\": \"" << row.name << "\", \"ms_per_frame\": " << ms
-         << ", \"dense\": " << eval::MetricsToJson(q.dense, info)
-         << ", \"mv_filtered\": " << eval::MetricsToJson(q.filtered, info) << "}";
-  }
-  json << "\n  ]\n}\n";
+  table << studies::AblationTableHeader();
+  const std::vector<studies::AblationResult> results =
+      studies::RunAblation(sequence, base, refiner_options, *keypoints,
+                           studies::PaperAblationRows(), [&](const studies::AblationResult& r) {
+                             const std::string line = studies::AblationTableLine(r);
+                             table << line;
+                             std::printf("%s", line.c_str());
+                           });
 
   std::ofstream out(args.Get("out"));
   if (!out) throw InputError(args.Get("out"), "cannot write");
@@ -175,7 +120,8 @@ int RunAblation(int argc, char** argv) {
          "protocol);\n"
       << "KP = keypoint seeds from " << kp.path << ".\n\n"
       << table.str();
-  if (args.Has("json")) std::ofstream(args.Get("json")) << json.str();
+  if (args.Has("json"))
+    std::ofstream(args.Get("json")) << studies::AblationJson(results, path, device);
   return 0;
 }
 

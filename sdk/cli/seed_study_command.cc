@@ -18,7 +18,7 @@
 #include "urbanmvs/io/dataset.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/sensors/keypoint_provider.h"
-#include "urbanmvs/sensors/seed_study.h"
+#include "urbanmvs/studies/seed_study.h"
 
 namespace fs = std::filesystem;
 
@@ -117,12 +117,12 @@ void VisitFields(SeedsSection& o, V& v) {
   v("provider", o.provider);
 }
 
-std::string RunTable(const std::vector<sensors::SeedStudyRun>& runs) {
+std::string RunTable(const std::vector<studies::SeedStudyRun>& runs) {
   std::string table =
       "provider           method       count  noise%  seeds/frame  seeded%    RMSE  AbsRel  compl"
       "  frames   AbsRel in seeds (seeds' own) / outside\n";
   char line[360];
-  for (const sensors::SeedStudyRun& r : runs) {
+  for (const studies::SeedStudyRun& r : runs) {
     const bool split = r.method == "patchmatch" && r.provider != "none";
     std::snprintf(line, sizeof(line), "%-18s %-10s %7s %7.2f %12.0f %8.2f %7.3f %7.4f %6.3f %7d   ",
                   r.provider.c_str(), r.method == "seeds_only" ? "seeds only" : "patchmatch",
@@ -160,7 +160,7 @@ int RunSeedStudy(int argc, char** argv) {
   const io::Config config =
       args.Has("config") ? io::Config::Load(args.Get("config")) : io::Config();
   io::DatasetOptions dataset;
-  sensors::SeedStudyOptions study;
+  studies::SeedStudyOptions study;
   config.Read("dataset", &dataset);
   config.Read("patch_match", &study.patch_match);
   config.Read("seed_study", &study);
@@ -202,7 +202,7 @@ int RunSeedStudy(int argc, char** argv) {
   // Providers, with their options from the config's seeds.<name> sections.
   const std::vector<std::string> names =
       SplitList("providers", args.Get("providers", "lidar,keypoints"));
-  std::vector<sensors::StudyProvider> providers;
+  std::vector<studies::StudyProvider> providers;
   bool needs_right = false;
   for (const std::string& name : names) {
     if (name == "none")
@@ -256,7 +256,7 @@ int RunSeedStudy(int argc, char** argv) {
                        (study.patch_match.stereo_source && io::HasRightCamera(path, dataset));
   Sequence sequence = io::ReadDataset(path, dataset);
   if (sequence.frames.empty()) throw InputError(path, "no frames in the requested range");
-  if (downscale > 1) sequence = sensors::DownsampleSequence(sequence, downscale);
+  if (downscale > 1) sequence = studies::DownsampleSequence(sequence, downscale);
 
   const fs::path out = args.Get("out", "seed_study");
   std::error_code ec;
@@ -269,7 +269,7 @@ int RunSeedStudy(int argc, char** argv) {
     writer.Add("dataset", dataset);
     writer.Add("patch_match", study.patch_match);
     writer.Add("seed_study", study);
-    sensors::WriteSeedStudyConfig(
+    studies::WriteSeedStudyConfig(
         (out / "seed_study.yaml").string(),
         StrCat("# urbanmvs seed-study ", path, " --downscale ", downscale, "\n", writer.str()));
   }
@@ -282,13 +282,13 @@ int RunSeedStudy(int argc, char** argv) {
   if (path.find("kitti") != std::string::npos || path.find("KITTI") != std::string::npos) {
     caption += " - KITTI (Geiger et al., IJRR 2013), CC BY-NC-SA 3.0";
   }
-  std::vector<sensors::SeedStudyRun> done;
-  const std::vector<sensors::SeedStudyRun> runs =
-      sensors::RunSeedStudy(sequence, providers, study, [&](const sensors::SeedStudyRun& run) {
+  std::vector<studies::SeedStudyRun> done;
+  const std::vector<studies::SeedStudyRun> runs =
+      studies::RunSeedStudy(sequence, providers, study, [&](const studies::SeedStudyRun& run) {
         done.push_back(run);
-        sensors::WriteSeedStudyCsv(csv, done);
+        studies::WriteSeedStudyCsv(csv, done);
       });
-  sensors::WriteSeedStudyPlot(png, runs, caption);
+  studies::WriteSeedStudyPlot(png, runs, caption);
   std::cout << RunTable(runs);
   std::printf("wrote %s, %s\n", csv.c_str(), png.c_str());
   return 0;

@@ -22,4 +22,5 @@ if(TARGET urbanmvs-mpi)
   add_dependencies(scaling_benchmark urbanmvs-mpi)
 endif()
 urbanmvs_add_benchmark(seed_fallback_benchmark SOURCES seed_fallback_benchmark.cc
-  DEPS urbanmvs::sensors urbanmvs::mvs urbanmvs::refine urbanmvs::io urbanmvs::eval urbanmvs::gpu urbanmvs_cli_args)
+  DEPS urbanmvs::sensors urbanmvs::studies urbanmvs::mvs urbanmvs::refine urbanmvs::io urbanmvs::eval urbanmvs::gpu
+    urbanmvs_cli_args)

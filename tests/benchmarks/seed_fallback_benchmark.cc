@@ -27,7 +27,7 @@
 #include "urbanmvs/mvs/seed_fallback.h"
 #include "urbanmvs/refine/graph_refiner.h"
 #include "urbanmvs/sensors/seed_provider.h"
-#include "urbanmvs/sensors/seed_study.h"
+#include "urbanmvs/studies/seed_study.h"
 
 using namespace urbanmvs;
 
@@ -73,7 +73,7 @@ int Run(int argc, char** argv) {
   dataset.load_scans = true;
   const std::string provider = args.Get("provider", "lidar");
   dataset.load_right = dataset.load_right || provider == "stereo";
-  sensors::SeedStudyOptions study;
+  studies::SeedStudyOptions study;
   config.Read("patch_match", &study.patch_match);
   if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &study.patch_match.backend))
     throw cli::UsageError("--backend: expected cpu or cuda");
@@ -91,10 +91,10 @@ int Run(int argc, char** argv) {
   }
   Sequence seq = io::ReadDataset(path, dataset);
   const int downscale = args.GetInt("downscale", 1);
-  if (downscale > 1) seq = sensors::DownsampleSequence(seq, downscale);
+  if (downscale > 1) seq = studies::DownsampleSequence(seq, downscale);
 
   std::map<int, KeptFrame> kept;
-  study.on_frame = [&](const sensors::SeedStudyFrame& f) {
+  study.on_frame = [&](const studies::SeedStudyFrame& f) {
     KeptFrame k;
     k.maps = *f.maps;
     if (f.seeds != nullptr) k.seeds = *f.seeds;
@@ -102,9 +102,9 @@ int Run(int argc, char** argv) {
     k.mask = *f.eval_mask;
     kept[f.frame] = std::move(k);
   };
-  std::vector<sensors::StudyProvider> providers;
+  std::vector<studies::StudyProvider> providers;
   providers.push_back({provider, sensors::CreateSeedProvider(provider, config)});
-  const std::vector<sensors::SeedStudyRun> runs = sensors::RunSeedStudy(seq, providers, study);
+  const std::vector<studies::SeedStudyRun> runs = studies::RunSeedStudy(seq, providers, study);
 
   // Multi-view consistency of PatchMatch's own depth against the 4 temporal neighbours.
   std::map<int, ImageU8> consistent;

@@ -11,5 +11,5 @@ target_include_directories(configs_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/cli)
 # `urbanmvs ablation`'s checks of its arguments (no reconstruction runs).
 urbanmvs_add_test(ablation_command_test
   SOURCES ablation_command_test.cc ${PROJECT_SOURCE_DIR}/sdk/cli/ablation_command.cc
-  DEPS urbanmvs::mvs urbanmvs::refine urbanmvs::eval urbanmvs::io urbanmvs::sensors urbanmvs::gpu
-    urbanmvs::pipeline urbanmvs_cli_args)
+  DEPS urbanmvs::mvs urbanmvs::refine urbanmvs::eval urbanmvs::io urbanmvs::sensors urbanmvs::studies
+    urbanmvs::gpu urbanmvs::pipeline urbanmvs_cli_args)

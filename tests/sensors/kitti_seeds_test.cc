@@ -15,10 +15,17 @@
 #include "urbanmvs/sensors/keypoint_provider.h"
 #include "urbanmvs/sensors/keypoint_tracker.h"
 #include "urbanmvs/sensors/lidar_provider.h"
-#include "urbanmvs/sensors/seed_study.h"
+#include "urbanmvs/studies/seed_study.h"
 
 namespace urbanmvs::sensors {
 namespace {
+
+// The seed study is a layer above the providers (studies/).
+using studies::DownsampleSequence;
+using studies::RunSeedStudy;
+using studies::SeedStudyOptions;
+using studies::SeedStudyRun;
+using studies::StudyProvider;
 
 Sequence ReadKitti(const std::string& dir, int first, int last, bool images) {
   io::KittiOdometryOptions o;

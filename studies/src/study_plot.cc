@@ -10,9 +10,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "urbanmvs/io/image_io.h"
-#include "urbanmvs/sensors/seed_study.h"
+#include "urbanmvs/studies/seed_study.h"
 
-namespace urbanmvs::sensors {
+namespace urbanmvs::studies {
 namespace {
 
 // Colours are RGB (the Mat is copied channel for channel into an RGB ImageU8).
@@ -241,4 +241,4 @@ void WriteSeedStudyPlot(const std::string& path, const std::vector<SeedStudyRun>
   io::WritePng(path, DrawSeedStudyPlot(runs, caption));
 }
 
-}  // namespace urbanmvs::sensors
+}  // namespace urbanmvs::studies

@@ -1,4 +1,4 @@
-#include "urbanmvs/sensors/seed_study.h"
+#include "urbanmvs/studies/seed_study.h"
 
 #include <cmath>
 #include <cstdio>
@@ -17,7 +17,7 @@
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/sensors/lidar_provider.h"
 
-namespace urbanmvs::sensors {
+namespace urbanmvs::studies {
 
 bool SeedStudyOptions::Check(std::string* error) const {
   if (!patch_match.Check(error)) {
@@ -105,7 +105,7 @@ StudyData SplitSequence(const Sequence& sequence, const SeedStudyOptions& option
 }
 
 // The PatchMatch run with one provider setting and, for a seeded run, the run of its seeds alone.
-std::vector<SeedStudyRun> RunOne(const StudyData& data, SeedProvider* provider,
+std::vector<SeedStudyRun> RunOne(const StudyData& data, sensors::SeedProvider* provider,
                                  const std::string& name, int count, double noise,
                                  const SeedStudyOptions& options, int index, int total) {
   SeedStudyRun run;
@@ -121,7 +121,7 @@ std::vector<SeedStudyRun> RunOne(const StudyData& data, SeedProvider* provider,
   mvs::PatchMatch::SeedFunction seed_fn;
   if (provider != nullptr) {
     seed_fn = [&](int frame, const Frame&) {
-      SeedResult r = provider->Compute(seq, frame);
+      sensors::SeedResult r = provider->Compute(seq, frame);
       // Kept for scoring, with the seeds alone also where PatchMatch does not fall back to them.
       SeedMap kept = r.map;
       if (!kept.empty() && kept.fallback.empty())
@@ -269,11 +269,11 @@ std::vector<SeedStudyRun> RunSeedStudy(const Sequence& sequence,
   };
   if (baseline) record(RunOne(data, nullptr, "none", 0, 0.0, options, ++index, total));
   for (StudyProvider& p : providers) {
-    const SeedQualityOptions base = p.provider->quality();
+    const sensors::SeedQualityOptions base = p.provider->quality();
     for (double noise : options.noise_percent) {
       for (int count : options.counts) {
         if (count == 0) continue;
-        SeedQualityOptions q = base;
+        sensors::SeedQualityOptions q = base;
         q.max_samples = count;
         q.depth_noise_percent = noise;
         q.seed = options.seed;
@@ -345,4 +345,4 @@ void WriteSeedStudyConfig(const std::string& path, const std::string& yaml) {
   io::WriteFileAtomically(path, yaml);
 }
 
-}  // namespace urbanmvs::sensors
+}  // namespace urbanmvs::studies

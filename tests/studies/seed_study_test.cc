@@ -17,13 +17,17 @@
 #include "urbanmvs/io/image_io.h"
 #include "urbanmvs/sensors/keypoint_provider.h"
 #include "urbanmvs/sensors/lidar_provider.h"
-#include "urbanmvs/sensors/seed_study.h"
 #include "urbanmvs/sim/street_io.h"
+#include "urbanmvs/studies/seed_study.h"
 
-namespace urbanmvs::sensors {
+namespace urbanmvs::studies {
 namespace {
 
-using testing::SensorStreet;
+using sensors::KeypointSeedOptions;
+using sensors::MakeKeypointSeedProvider;
+using sensors::MakeLidarSeedProvider;
+
+using sensors::testing::SensorStreet;
 
 Sequence RoadFrames() {
   const Sequence& all = SensorStreet().sequence;
@@ -242,4 +246,4 @@ TEST(SeedStudy, OptionsAndInputsAreChecked) {
 }
 
 }  // namespace
-}  // namespace urbanmvs::sensors
+}  // namespace urbanmvs::studies

@@ -24,7 +24,7 @@
 #include "urbanmvs/mvs/patch_match_options.h"
 #include "urbanmvs/sensors/seed_provider.h"
 
-namespace urbanmvs::sensors {
+namespace urbanmvs::studies {
 
 // What a study frame hands to SeedStudyOptions::on_frame (diagnostics, e.g. a benchmark that tries
 // other treatments of the same maps). Pointers are valid during the call only.
@@ -108,7 +108,7 @@ struct SeedStudyRun {
 // options are the base that each run's count and noise override.
 struct StudyProvider {
   std::string name;
-  std::unique_ptr<SeedProvider> provider;
+  std::unique_ptr<sensors::SeedProvider> provider;
 };
 
 // Runs the sweep on `sequence` (frames with images, one scan per frame, the LiDAR extrinsic).
@@ -147,4 +147,4 @@ ImageU8 DrawSeedStudyPlot(const std::vector<SeedStudyRun>& runs, const std::stri
 void WriteSeedStudyPlot(const std::string& path, const std::vector<SeedStudyRun>& runs,
                         const std::string& caption = "");
 
-}  // namespace urbanmvs::sensors
+}  // namespace urbanmvs::studies
