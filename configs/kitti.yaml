@@ -10,9 +10,11 @@ patch_match:
   max_depth: 96.0
   min_baseline: 0.05 # KITTI stops at traffic lights: frames closer than 5 cm are not used as sources
   # A stronger geometric term than the paper's (tau 2, lambda_rep 0.1, N_geom 2). Chosen on odometry 04 and
-  # confirmed on drive 0013, where the paper's term is 0.03 AbsRel worse (docs/BENCHMARKS.md, 2026-12-22).
+  # confirmed on drive 0013, where the paper's term is 0.03 AbsRel worse. lambda_rep 0.4 (from 0.2) pulls each
+  # depth toward its sources' maps: the multi-view-consistent share grows on both sets (04 0.812 -> 0.828,
+  # 0013 0.429 -> 0.468) at the same dense AbsRel (docs/BENCHMARKS.md, 2026-12-22).
   tau: 8.0
-  lambda_rep: 0.2
+  lambda_rep: 0.4
   num_geom_iterations: 3
   # KITTI's LiDAR seeds are accurate (AbsRel 0.02): a seed gives way only to clearly better photometric
   # evidence (5 % of the scan as seeds, 51 frames on the GPU: the seeded AbsRel was 56 % of the unseeded

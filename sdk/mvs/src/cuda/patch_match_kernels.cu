@@ -103,11 +103,21 @@ dim3 PixelGrid(int width, int height) {
   return dim3((width + kBlockX - 1) / kBlockX, (height + kBlockY - 1) / kBlockY);
 }
 
+// The kernels are built for 4, 5 and 8 source views and a frame runs the smallest that holds its
+// views: every view slot costs registers and a pass of each per-view loop even when unused, and 5
+// is the four temporal sources with the stereo partner (configs/kitti.yaml on a stereo rig).
+// The unused slots contribute nothing, so every instantiation gives the same result.
+template <int kViews>
+void ConfigureViews() {
+  UMVS_CUDA_CHECK(cudaFuncSetAttribute(UpdateKernel<kViews>,
+                                       cudaFuncAttributeMaxDynamicSharedMemorySize,
+                                       static_cast<int>(kPatchSharedBytes)));
+}
+
 void Configure() {
-  UMVS_CUDA_CHECK(cudaFuncSetAttribute(UpdateKernel<4>, cudaFuncAttributeMaxDynamicSharedMemorySize,
-                                       static_cast<int>(kPatchSharedBytes)));
-  UMVS_CUDA_CHECK(cudaFuncSetAttribute(UpdateKernel<8>, cudaFuncAttributeMaxDynamicSharedMemorySize,
-                                       static_cast<int>(kPatchSharedBytes)));
+  ConfigureViews<4>();
+  ConfigureViews<5>();
+  ConfigureViews<8>();
 }
 
 void Initialize(const impl::FrameView& f, const impl::SeedView& seeds, uint32_t step,
@@ -121,6 +131,8 @@ void InitializeCost(const impl::FrameView& f, const uint8_t* only, cudaStream_t 
   const dim3 grid = PixelGrid(f.K0.width, f.K0.height);
   if (f.num_sources <= 4) {
     InitializeCostKernel<4><<<grid, dim3(kBlockX, kBlockY), kPatchSharedBytes, stream>>>(f, only);
+  } else if (f.num_sources <= 5) {
+    InitializeCostKernel<5><<<grid, dim3(kBlockX, kBlockY), kPatchSharedBytes, stream>>>(f, only);
   } else {
     InitializeCostKernel<8><<<grid, dim3(kBlockX, kBlockY), kPatchSharedBytes, stream>>>(f, only);
   }
@@ -137,6 +149,8 @@ void Update(const impl::FrameView& f, const impl::PassParams& pass, cudaStream_t
                   (f.K0.height + kBlockY - 1) / kBlockY);
   if (f.num_sources <= 4) {
     UpdateKernel<4><<<grid, dim3(kBlockX, kBlockY), kPatchSharedBytes, stream>>>(f, pass);
+  } else if (f.num_sources <= 5) {
+    UpdateKernel<5><<<grid, dim3(kBlockX, kBlockY), kPatchSharedBytes, stream>>>(f, pass);
   } else {
     UpdateKernel<8><<<grid, dim3(kBlockX, kBlockY), kPatchSharedBytes, stream>>>(f, pass);
   }
