@@ -2,15 +2,15 @@
 // kernels (cuda/). One copy: every formula of ALGORITHM.md ("PatchMatch core", "planar priors",
 // "geometric consistency", "depth-normal consistency") lives here and only here.
 //
-// Memory layout (both backends): one frame at one pyramid level, row-major arrays of width *
-// height:
-//   planes  Plane {nx, ny, nz, depth}: unit normal in the reference camera frame (facing the
-//   camera) and the
-//           z-depth at this pixel; 16 bytes, the layout of a CUDA float4.
+// clang-format off
+// Memory layout (both backends): one frame at one pyramid level, row-major arrays of width * height:
+//   planes  Plane {nx, ny, nz, depth}: unit normal in the reference camera frame (facing the camera)
+//           and the z-depth at this pixel; 16 bytes, the layout of a CUDA float4.
 //   costs   aggregated photometric cost (1 - NCC, in [0, 2]) of the current hypothesis.
 //   views   bitmask of the source views selected for the pixel by the last evaluation.
 //   priors  optional planar prior per pixel (depth 0 = none).
 //   seeds   optional seed plane per pixel at this level (depth 0 = none): the seed prior.
+// clang-format on
 // A red-black update writes only pixels of one colour ((x + y) % 2 == colour) and reads only pixels
 // of the other colour, so the result does not depend on the order in which pixels are processed.
 #pragma once

@@ -5,10 +5,12 @@
 // PatchMatch perturbs the seeded hypotheses and initializes unseeded pixels at random; a provider
 // returns clean seeds.
 //
-//   io::Config config = io::Config::Load("run.yaml");            // seeds: { provider: lidar,
-//   lidar: {...} } auto provider = sensors::CreateSeedProvider(config);          // by name,
-//   options from the config mvs::PatchMatch pm(options); auto maps = pm.Run(sequence,
-//   sensors::MakeSeedFunction(*provider, sequence));
+// clang-format off
+//   io::Config config = io::Config::Load("run.yaml");     // seeds: { provider: lidar, lidar: {...} }
+//   auto provider = sensors::CreateSeedProvider(config);  // by name, options from the config
+//   mvs::PatchMatch pm(options);
+//   auto maps = pm.Run(sequence, sensors::MakeSeedFunction(*provider, sequence));
+// clang-format on
 //
 // Providers are registered by name in a table (src/registry.cc): "none", "keypoints",
 // "tracked_keypoints", "lidar", "stereo". Adding one is one file plus a registration line

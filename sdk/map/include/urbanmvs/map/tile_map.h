@@ -2,12 +2,14 @@
 // a voxel grid (mean position, normal and colour, and a point count per voxel), with a memory
 // budget, crash-safe storage and resumable runs.
 //
+// clang-format off
 // Storage (one folder):
 //   manifest.txt                    the committed state: options, map frame, tiles and their files,
 //                                   the next frame to process, the pipeline state file
 //   tiles/tile_<x>_<y>_g<gen>.umvc  one tile's voxels in the voxel chunk format (voxel_chunk.h)
-//   state_g<gen>.bin                opaque pipeline state of the last checkpoint (e.g. the
-//   fusion's) map_projector_info.yaml         written by Finalize (Autoware's projector file)
+//   state_g<gen>.bin                opaque pipeline state of the last checkpoint (e.g. fusion's)
+//   map_projector_info.yaml         written by Finalize (Autoware's projector file)
+// clang-format on
 // Every file is written to a temporary name in the same folder and renamed, so a crash never leaves
 // a half-written file under a final name. A tile evicted for the memory budget gets a new
 // generation file; the manifest, rewritten (atomically) only by Checkpoint and Finalize, is the

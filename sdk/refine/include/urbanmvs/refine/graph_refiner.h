@@ -43,12 +43,7 @@
 //  - the iterations start from the confidence-weighted median (over each pixel's graph neighbours)
 //    of the input inverse depth and plane gradient, which removes isolated outliers and random
 //    normals up front (the energy being convex, the start only changes the speed).
-// Measured: on the test scene (tests/refine, planes and a depth step) 60 iterations reach the
-// energy of a 20x longer solve to within 0.7 %. On the synthetic street (refine_benchmark
-// --convergence) they are 2.9 % / 6.4 % / 18 % above a 1200-iteration solve at 1226x370 / 613x185 /
-// 306x92; the gap is in the plane-gradient term on slanted and distant surfaces, and it costs
-// little accuracy (613x185: abs rel 0.0054 after 60 iterations, 0.0049 at convergence; 320x96:
-// 0.0104 and 0.0128, normals 4.5 and 8.6 degrees, the reference weights over-smoothing that input).
+// How close 60 iterations come to convergence: docs/BENCHMARKS.md, "Refiner".
 // The alternatives are worse here: the reference code's Adam needs thousands of steps on this non-
 // smooth energy, and IRLS + conjugate gradients needs nested iterations (a re-weighted system per
 // outer step, each solved by many CG steps with two global dot products each) and only minimizes a
