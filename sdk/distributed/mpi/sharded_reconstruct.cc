@@ -1,6 +1,7 @@
 // The sharded pipeline (see shard_plan.h for why each piece is exact):
 //   1. every rank reads the cameras and poses of the whole range and plans the same shards;
-//   2. each rank runs PatchMatch (+ refiner) over its shard and halo, keeps its owned frames
+//   2. each rank runs the pipeline's depth stage (seeds, PatchMatch, refiner:
+//      pipeline::Reconstructor::Estimate) over its shard and halo, keeps its owned frames
 //      (ranks > 0 park them on disk, map_spill.h);
 //   3. fusion runs rank after rank: rank r restores the fusion state rank r - 1 sent, pushes its
 //      owned frames and sends the state on (the last rank finishes the sequence);
@@ -193,20 +194,12 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
     }
     report.fusion_seconds += timer.Seconds();
   };
-  mvs::PatchMatch patch_match(options.patch_match);
-  std::unique_ptr<refine::GraphRefiner> refiner;
-  if (options.patch_match.refine) {
-    refiner = std::make_unique<refine::GraphRefiner>(options.refine);
-    patch_match.SetRefiner(refiner.get());
-  }
+  const pipeline::Reconstructor reconstructor(options);
+  mvs::PatchMatchStats patch_match;
   if (shard.num_computed() > 0) {
     Progress progress(StrCat("rank ", rank, " PatchMatch"), shard.num_computed());
-    SequenceFrameSource frames(part);
-    mvs::PatchMatch::SeedFunction seeds;
-    if (options.seeds && options.seeds->GivesSeeds())
-      seeds = sensors::MakeSeedFunction(*options.seeds, part);
-    patch_match.Run(
-        frames,
+    reconstructor.Estimate(
+        part,
         [&](int i, DepthNormalMaps&& maps) {
           const int frame = shard.compute_begin + i;
           progress.Advance();
@@ -219,10 +212,10 @@ int RunShardedReconstruct(int argc, char** argv, Communicator& comm) {
             pending.push_back(frame);
           }
         },
-        seeds);
+        &patch_match);
     progress.Finish();
   }
-  report.patch_match_seconds = patch_match.stats().total;
+  report.patch_match_seconds = patch_match.total;
 
   // --- Fusion, rank after rank ----------------------------------------------------------------
   if (rank > 0) {

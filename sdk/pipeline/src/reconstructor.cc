@@ -78,13 +78,8 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
     LogInfo(StrCat("reconstruct: ", map_dir, " already holds all ", n, " frames"));
   }
 
-  // --- PatchMatch + refiner + fusion -------------------------------------------------------------
-  mvs::PatchMatch patch_match(options_.patch_match);
-  std::unique_ptr<refine::GraphRefiner> refiner;
-  if (options_.patch_match.refine) {
-    refiner = std::make_unique<refine::GraphRefiner>(options_.refine);
-    patch_match.SetRefiner(refiner.get());
-  }
+  // --- PatchMatch + refiner + fusion
+  // ---------------------------------------------------------------
   fusion::StreamingFusion fusion(options_.fusion);
   if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());
 
@@ -101,10 +96,6 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
                 .first;
   }
   const Sequence part = SubSequence(sequence, first, n);
-  SequenceFrameSource frames(part);
-  mvs::PatchMatch::SeedFunction seeds;
-  if (options_.seeds && options_.seeds->GivesSeeds())
-    seeds = sensors::MakeSeedFunction(*options_.seeds, part);
 
   auto insert = [&](std::vector<fusion::FusedBatch>&& batches) {
     for (fusion::FusedBatch& b : batches) {
@@ -121,8 +112,8 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
   const int to_fuse = n - resume_from;
   if (first < n && resume_from < n) {
     try {
-      patch_match.Run(
-          frames,
+      Estimate(
+          part,
           [&](int i, DepthNormalMaps&& maps) {
             const int frame = first + i;
             if (frame < resume_from) return;
@@ -139,12 +130,11 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
             }
             if (cancel) throw Cancelled{};
           },
-          seeds);
+          &report.patch_match);
     } catch (const Cancelled&) {
       report.cancelled = true;
     }
   }
-  report.patch_match = patch_match.stats();
   report.fusion_seconds = fusion.stats().seconds;
   if (report.cancelled) {
     LogInfo(StrCat("reconstruct: cancelled after frame ", resume_from + report.fused_frames - 1,
@@ -168,6 +158,30 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
   report.map = tile_map.stats();
   report.tiles = tile_map.Tiles().size();
   return report;
+}
+
+void Reconstructor::Estimate(const Sequence& sequence,
+                             const mvs::PatchMatch::ResultCallback& on_maps,
+                             mvs::PatchMatchStats* stats) const {
+  mvs::PatchMatch patch_match(options_.patch_match);
+  std::unique_ptr<refine::GraphRefiner> refiner;
+  if (options_.patch_match.refine) {
+    refiner = std::make_unique<refine::GraphRefiner>(options_.refine);
+    patch_match.SetRefiner(refiner.get());
+  }
+  mvs::PatchMatch::SeedFunction seeds;
+  if (options_.seeds && options_.seeds->GivesSeeds())
+    seeds = sensors::MakeSeedFunction(*options_.seeds, sequence);
+  SequenceFrameSource frames(sequence);
+  // Also when an exception stops the run: the statistics of the frames done.
+  struct KeepStats {
+    const mvs::PatchMatch& patch_match;
+    mvs::PatchMatchStats* stats;
+    ~KeepStats() {
+      if (stats != nullptr) *stats = patch_match.stats();
+    }
+  } keep{patch_match, stats};
+  patch_match.Run(frames, on_maps, seeds);
 }
 
 Sequence SubSequence(const Sequence& sequence, int begin, int end) {

@@ -79,6 +79,13 @@ class Reconstructor {
                         const std::string& source, bool resume = false,
                         const ReconstructCallbacks& callbacks = {});
 
+  // The depth stage alone: seeds -> PatchMatch -> refiner over `sequence`, each frame's finest
+  // maps handed to `on_maps` in frame order (positions in `sequence`), for a program that fuses
+  // elsewhere (a rank of a distributed run). An exception of `on_maps` stops the run and
+  // propagates; `stats`, if given, then holds PatchMatch's statistics of the frames done.
+  void Estimate(const Sequence& sequence, const mvs::PatchMatch::ResultCallback& on_maps,
+                mvs::PatchMatchStats* stats = nullptr) const;
+
   const ReconstructOptions& options() const { return options_; }
 
  private:
