@@ -29,7 +29,9 @@
 
 namespace urbanmvs::pipeline {
 
-// Called on the thread that calls Run(), in frame order. `frame` is the position in the sequence.
+// Called one at a time and in frame order, from the thread that finishes the frame (the caller's
+// on the CPU backend, one of PatchMatch's workers with CUDA streams). `frame` is the position in
+// the sequence.
 struct ReconstructCallbacks {
   // After each frame is fused: frames done by this run and the frames it has to do.
   std::function<void(int done, int total)> on_progress;
