@@ -96,6 +96,13 @@ TEST(ReconstructorTest, CallbacksSeeEveryFrameInOrderAndEveryFusedPoint) {
   EXPECT_EQ(report.map.points_inserted, static_cast<int64_t>(report.points));
   EXPECT_GT(report.tiles, 0u);
   EXPECT_TRUE(fs::exists(fs::path(dir) / "run.txt"));
+  // The options read back from the map folder.
+  const ReconstructOptions back =
+      ReadReconstructOptions(io::Config::Load((fs::path(dir) / kConfigFile).string()));
+  EXPECT_EQ(back.patch_match.num_scales, 2);
+  EXPECT_EQ(back.patch_match.num_sources, 2);
+  EXPECT_EQ(back.refine.num_iterations, 10);
+  EXPECT_EQ(back.seeds->name(), "none");
   EXPECT_EQ(ReadMap(dir).size(), report.tiles);
 }
 

@@ -21,14 +21,17 @@ bool ReconstructOptions::Check(std::string* section, std::string* error) const {
   return true;
 }
 
+std::string ToYaml(const ReconstructOptions& options) {
+  io::ConfigWriter writer;
+  writer.Add("", options);
+  return writer.str() + "seeds:\n  provider: " + (options.seeds ? options.seeds->name() : "none") +
+         "\n";
+}
+
 ReconstructOptions ReadReconstructOptions(const io::Config& config,
                                           const std::string& seed_provider) {
   ReconstructOptions o;
-  config.Read("dataset", &o.dataset);
-  config.Read("patch_match", &o.patch_match);
-  config.Read("refine", &o.refine);
-  config.Read("fusion", &o.fusion);
-  config.Read("map", &o.map);
+  config.Read("", &o);
   o.seeds = seed_provider.empty() ? sensors::CreateSeedProvider(config)
                                   : sensors::CreateSeedProvider(seed_provider, config);
   return o;

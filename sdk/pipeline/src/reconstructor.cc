@@ -72,6 +72,11 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
                         resume ? map::OpenMode::kResume : map::OpenMode::kCreate);
   if (!resume || !fs::exists(out / internal::kRunFile))
     io::WriteFileAtomically((out / internal::kRunFile).string(), identity);
+  // What made the map (a resumed run appends nothing: its options may differ only where they do
+  // not change the map, e.g. the backend).
+  if (!fs::exists(out / kConfigFile))
+    io::WriteFileAtomically((out / kConfigFile).string(),
+                            "# The options of the run that made this map\n" + ToYaml(options_));
   const int resume_from = std::min(n, tile_map.next_frame());
   report.first_fused = resume_from;
   if (resume_from >= n && tile_map.resumed()) {

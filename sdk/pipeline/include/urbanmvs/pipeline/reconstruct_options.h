@@ -40,6 +40,21 @@ struct ReconstructOptions {
   bool Check(std::string* section, std::string* error) const;
 };
 
+// The config sections of the stages (io::Config::Read("", &options) reads them all,
+// io::ConfigWriter::Add("", options) writes them); the seed provider and checkpoint_every are not
+// among them.
+template <class V>
+void VisitFields(ReconstructOptions& o, V& v) {
+  v.Section("dataset", o.dataset);
+  v.Section("patch_match", o.patch_match);
+  v.Section("refine", o.refine);
+  v.Section("fusion", o.fusion);
+  v.Section("map", o.map);
+}
+
+// The effective options as a config (YAML): every stage's section and seeds.provider.
+std::string ToYaml(const ReconstructOptions& options);
+
 // Reads the sections of `config` into options; the seed provider is `seed_provider` if given,
 // else the config's seeds.provider ("none" when absent), with its options from seeds.<name>. Does
 // not check the values (Check()); throws InputError for a value the file cannot hold or an

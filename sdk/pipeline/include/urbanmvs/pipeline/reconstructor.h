@@ -10,9 +10,10 @@
 //       reconstructor.Run(sequence, "map_04", "kitti/dataset/sequences/04", /*resume=*/false,
 //       callbacks);
 //
-// The map folder holds the tiles, the manifest, the checkpointed fusion state and run.txt (what the
-// map was made from). A run that stops (cancel, crash, kill) leaves the map of its last checkpoint;
-// Run(..., resume = true) continues it and gives the same map as an uninterrupted run.
+// The map folder holds the tiles, the manifest, the checkpointed fusion state, run.txt (what the
+// map was made from) and config.yaml (the options it was made with, a config that reads back). A
+// run that stops (cancel, crash, kill) leaves the map of its last checkpoint; Run(..., resume =
+// true) continues it and gives the same map as an uninterrupted run.
 #pragma once
 
 #include <atomic>
@@ -58,6 +59,9 @@ struct ReconstructReport {
   map::TileMapStats map;
   size_t tiles = 0;  // tiles of the map
 };
+
+// The options a map was made with, in its folder.
+inline constexpr const char* kConfigFile = "config.yaml";
 
 class Reconstructor {
  public:
