@@ -44,22 +44,15 @@ class CudaBackend final : public Backend {
  public:
   explicit CudaBackend(const PatchMatchOptions& options)
       : kernels_(options.cuda_exact_arithmetic ? kernels::ExactKernels()
-                                               : kernels::DefaultKernels()) {
+                                               : kernels::DefaultKernels()),
+        streams_(options.gpu_streams) {
     gpu::RequireCudaDevice();
-    // Keep freed blocks in the pool: frames come and go with the same sizes.
-    cudaMemPool_t pool;
-    UMVS_CUDA_CHECK(cudaDeviceGetDefaultMemPool(&pool, 0));
-    uint64_t threshold = UINT64_MAX;
-    UMVS_CUDA_CHECK(cudaMemPoolSetAttribute(pool, cudaMemPoolAttrReleaseThreshold, &threshold));
-    streams_.resize(std::max(1, options.gpu_streams));
-    for (auto& s : streams_) UMVS_CUDA_CHECK(cudaStreamCreateWithFlags(&s, cudaStreamNonBlocking));
     kernels_.configure();
   }
 
   ~CudaBackend() override {
     cudaDeviceSynchronize();
     frames_.clear();
-    for (auto& s : streams_) cudaStreamDestroy(s);
   }
 
   void AddFrame(int frame, std::vector<ImageU8> pyramid, std::vector<ImageU8> masks) override {
@@ -387,7 +380,7 @@ class CudaBackend final : public Backend {
   }
 
   const kernels::KernelSet& kernels_;
-  std::vector<cudaStream_t> streams_;
+  cuda::StreamSet streams_;  // before frames_: their buffers are freed on these streams
   std::mutex mutex_;
   std::map<int, CudaFrame> frames_;
 };

@@ -77,20 +77,16 @@ struct CudaWorkspace {
 
 class CudaSolver final : public Solver {
  public:
-  CudaSolver() {
-    gpu::RequireCudaDevice();
-    UMVS_CUDA_CHECK(cudaStreamCreateWithFlags(&own_stream_, cudaStreamNonBlocking));
-  }
+  CudaSolver() : own_stream_(1) {}
 
   ~CudaSolver() override {
     cudaDeviceSynchronize();
     free_.clear();
-    cudaStreamDestroy(own_stream_);
   }
 
   SolveStats Solve(const SolveInput& input, bool report) override {
     cudaStream_t stream =
-        input.device_memory ? static_cast<cudaStream_t>(input.stream) : own_stream_;
+        input.device_memory ? static_cast<cudaStream_t>(input.stream) : own_stream_[0];
     const int w = input.params.width, h = input.params.height;
     const size_t n = static_cast<size_t>(w) * h;
     std::unique_ptr<CudaWorkspace> ws =
@@ -102,10 +98,10 @@ class CudaSolver final : public Solver {
     int pitch = input.image_pitch;
     if (!input.device_memory) {
       if (ws->planes.empty()) {
-        ws->planes = DeviceBuffer<impl::Plane>(n, own_stream_);
-        ws->costs = DeviceBuffer<float>(n, own_stream_);
-        ws->image = DeviceBuffer<uint8_t>(n, own_stream_);
-        UMVS_CUDA_CHECK(cudaEventRecord(ws->done, own_stream_));
+        ws->planes = DeviceBuffer<impl::Plane>(n, own_stream_[0]);
+        ws->costs = DeviceBuffer<float>(n, own_stream_[0]);
+        ws->image = DeviceBuffer<uint8_t>(n, own_stream_[0]);
+        UMVS_CUDA_CHECK(cudaEventRecord(ws->done, own_stream_[0]));
         UMVS_CUDA_CHECK(cudaStreamWaitEvent(stream, ws->done, 0));
       }
       ws->planes.Upload(input.planes, n, stream);
@@ -178,8 +174,8 @@ class CudaSolver final : public Solver {
       }
     }
     if (!ws) {
-      ws = std::make_unique<CudaWorkspace>(n, degree, own_stream_);
-      UMVS_CUDA_CHECK(cudaEventRecord(ws->done, own_stream_));
+      ws = std::make_unique<CudaWorkspace>(n, degree, own_stream_[0]);
+      UMVS_CUDA_CHECK(cudaEventRecord(ws->done, own_stream_[0]));
     }
     // First the allocation, or the previous user's work on it (maybe on another stream).
     UMVS_CUDA_CHECK(cudaStreamWaitEvent(stream, ws->done, 0));
@@ -201,7 +197,7 @@ class CudaSolver final : public Solver {
     }
   }
 
-  cudaStream_t own_stream_ = nullptr;
+  cuda::StreamSet own_stream_;  // before free_: the workspaces free their buffers on it
   std::mutex mutex_;
   std::vector<std::unique_ptr<CudaWorkspace>> free_;
 };

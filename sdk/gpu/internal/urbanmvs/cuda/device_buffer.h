@@ -1,6 +1,6 @@
-// RAII device memory. A DeviceBuffer owns a stream-ordered allocation (cudaMallocAsync from the device's
-// default memory pool, which caches freed blocks, so per-frame buffers cost no driver round trip); it cannot
-// be copied, only moved. Kernels receive raw pointers (views) and never own memory.
+// RAII device memory. A DeviceBuffer owns a stream-ordered allocation from UrbanMVS's memory pool
+// (context.h: it caches freed blocks, so per-frame buffers cost no driver round trip); it cannot be
+// copied, only moved. Kernels receive raw pointers (views) and never own memory.
 #pragma once
 
 #include <cuda_runtime.h>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "urbanmvs/cuda/check.h"
+#include "urbanmvs/cuda/context.h"
 
 namespace urbanmvs::cuda {
 
@@ -19,7 +20,8 @@ class DeviceBuffer {
   DeviceBuffer() = default;
   DeviceBuffer(size_t count, cudaStream_t stream) : count_(count), stream_(stream) {
     if (count_ > 0) {
-      UMVS_CUDA_CHECK(cudaMallocAsync(reinterpret_cast<void**>(&data_), count_ * sizeof(T), stream_));
+      UMVS_CUDA_CHECK(cudaMallocFromPoolAsync(reinterpret_cast<void**>(&data_), count_ * sizeof(T),
+                                              MemoryPool(), stream_));
     }
   }
   ~DeviceBuffer() { Release(); }
@@ -42,20 +44,22 @@ class DeviceBuffer {
   bool empty() const { return count_ == 0; }
 
   void Upload(const T* host, size_t count, cudaStream_t stream) {
-    UMVS_CUDA_CHECK(cudaMemcpyAsync(data_, host, count * sizeof(T), cudaMemcpyHostToDevice, stream));
+    UMVS_CUDA_CHECK(
+        cudaMemcpyAsync(data_, host, count * sizeof(T), cudaMemcpyHostToDevice, stream));
   }
   void Download(T* host, size_t count, cudaStream_t stream) const {
-    UMVS_CUDA_CHECK(cudaMemcpyAsync(host, data_, count * sizeof(T), cudaMemcpyDeviceToHost, stream));
+    UMVS_CUDA_CHECK(
+        cudaMemcpyAsync(host, data_, count * sizeof(T), cudaMemcpyDeviceToHost, stream));
   }
   void CopyFrom(const DeviceBuffer& other, cudaStream_t stream) {
-    UMVS_CUDA_CHECK(cudaMemcpyAsync(data_, other.data_, count_ * sizeof(T), cudaMemcpyDeviceToDevice,
-                                    stream));
+    UMVS_CUDA_CHECK(
+        cudaMemcpyAsync(data_, other.data_, count_ * sizeof(T), cudaMemcpyDeviceToDevice, stream));
   }
 
  private:
   void Release() noexcept {
-    // Freed on the stream it was allocated on: work queued there before the free completes first. The
-    // owners synchronize other streams that used the buffer before dropping it.
+    // Freed on the stream it was allocated on: work queued there before the free completes first.
+    // The owners synchronize other streams that used the buffer before dropping it.
     if (data_ != nullptr) cudaFreeAsync(data_, stream_);
     data_ = nullptr;
     count_ = 0;
@@ -66,8 +70,8 @@ class DeviceBuffer {
   cudaStream_t stream_ = nullptr;
 };
 
-// A pitched 8-bit image on the device with a texture object over the same memory (bilinear filtering,
-// clamp-to-edge, normalized-float reads: tex2D returns value / 255).
+// A pitched 8-bit image on the device with a texture object over the same memory (bilinear
+// filtering, clamp-to-edge, normalized-float reads: tex2D returns value / 255).
 class DeviceImageU8 {
  public:
   DeviceImageU8() = default;
