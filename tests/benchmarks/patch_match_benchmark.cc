@@ -213,10 +213,10 @@ int Run(int argc, char** argv) {
           err(x, y, 2) = moving(x, y) ? 255 : 0;
         }
       }
-      const fs::path dir = args.Get("preview");
-      fs::create_directories(dir);
-      io::WritePng((dir / (fs::path(seq.frames[i].name).stem().string() + "_error.png")).string(),
-                   err);
+      const fs::path preview = args.Get("preview");
+      fs::create_directories(preview);
+      io::WritePng(
+          (preview / (fs::path(seq.frames[i].name).stem().string() + "_error.png")).string(), err);
     }
     static_masks.push_back(std::move(still));
     moving_masks.push_back(std::move(moving));
@@ -285,10 +285,10 @@ int Run(int argc, char** argv) {
         << ",\n  \"refine\": " << (options.refine ? "true" : "false")
         << ",\n  \"ms_per_frame\": " << wall_ms << ",\n  \"median_frame_ms\": " << median_ms
         << ",\n  \"stage_ms_per_frame\": {";
-    bool first = true;
+    bool first_stage = true;
     for (const auto& [name, seconds] : stages) {
-      out << (first ? "" : ", ") << "\"" << name << "\": " << 1e3 * seconds / n;
-      first = false;
+      out << (first_stage ? "" : ", ") << "\"" << name << "\": " << 1e3 * seconds / n;
+      first_stage = false;
     }
     out << "},\n  \"dense\": " << MetricsJson(dense)
         << ",\n  \"mv_filtered\": " << MetricsJson(filtered)
