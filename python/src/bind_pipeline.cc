@@ -72,6 +72,9 @@ void BindPipeline(py::module_& m) {
           "config: None, a YAML path or a dict of sections; seeds: a provider name (none, lidar, "
           "stereo, keypoints, tracked_keypoints) overriding seeds.provider; backend: 'cpu' or "
           "'cuda'.")
+      .def_property_readonly(
+          "config", [](const pipeline::Reconstructor& r) { return pipeline::ToYaml(r.options()); },
+          "The options the reconstructor runs with, as a config (YAML text; it reads back).")
       .def(
           "load",
           [](const pipeline::Reconstructor& r, const std::string& path, bool load_images) {

@@ -54,6 +54,16 @@ def test_an_exception_in_a_callback_stops_the_run_and_keeps_the_checkpoint(stree
     assert r.run(sequence, str(tmp_path / "map"), resume=True)["complete"]
 
 
+def test_the_effective_options_read_back(tmp_path):
+    r = urbanmvs.Reconstructor({"patch_match": {"num_scales": 2}}, seeds="lidar", backend="cpu")
+    text = r.config
+    assert "patch_match:" in text and "  num_scales: 2" in text and "provider: lidar" in text
+    path = tmp_path / "config.yaml"
+    path.write_text(text)
+    again = urbanmvs.Reconstructor(str(path))
+    assert again.config == text
+
+
 def test_bad_options_and_folders_are_errors():
     with pytest.raises(ValueError, match="fusion.min_views"):
         urbanmvs.Reconstructor({"fusion": {"min_views": 0}})
