@@ -1,4 +1,4 @@
-// The KITTI depth metrics, LiDAR ground truth (BASELINES.md protocol) and the seed study.
+// The KITTI depth metrics, LiDAR ground truth (docs/PROTOCOL.md) and the seed study.
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
@@ -78,7 +78,7 @@ void BindEval(py::module_& m) {
       },
       py::arg("sequence"), py::arg("frame"), py::arg("occlusion_filter") = true,
       "The frame's scan as a sparse H x W depth image (nearest point per pixel, 0.1-80 m), with "
-      "the ground truth's occlusion filter (BASELINES.md protocol).");
+      "the ground truth's occlusion filter (docs/PROTOCOL.md).");
 
   m.def(
       "seed_study",

@@ -50,7 +50,7 @@ def test_kitti_odometry_04_frames_poses_and_scans():
     assert scan.dtype == np.float32 and scan.shape[0] > 10000
     gt = urbanmvs.lidar_depth(sequence, 0)
     assert gt.shape == (370, 1226)
-    assert 15000 < np.count_nonzero(gt) < 25000  # ~20k ground-truth pixels (BASELINES.md)
+    assert 15000 < np.count_nonzero(gt) < 25000  # ~20k ground-truth pixels (docs/PROTOCOL.md)
 
 
 def test_a_missing_dataset_is_an_input_error_naming_it(tmp_path):
