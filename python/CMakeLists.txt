@@ -36,7 +36,7 @@ if(URBANMVS_BUILD_TESTS)
     add_test(NAME python_test
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     set_tests_properties(python_test PROPERTIES TIMEOUT 900
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;URBANMVS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;URBANMVS_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
   else()
     message(STATUS "UrbanMVS: Python tests OFF (${Python_EXECUTABLE} lacks numpy or pytest)")
   endif()
