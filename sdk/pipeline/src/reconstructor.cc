@@ -72,9 +72,9 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
                         resume ? map::OpenMode::kResume : map::OpenMode::kCreate);
   if (!resume || !fs::exists(out / internal::kRunFile))
     io::WriteFileAtomically((out / internal::kRunFile).string(), identity);
-  // What made the map (a resumed run appends nothing: its options may differ only where they do
-  // not change the map, e.g. the backend).
-  if (!fs::exists(out / kConfigFile))
+  // The options that made the map. A resumed run keeps the first run's file: its options may
+  // differ only where they do not change the map (e.g. the backend).
+  if (!resume || !fs::exists(out / kConfigFile))
     io::WriteFileAtomically((out / kConfigFile).string(),
                             "# The options of the run that made this map\n" + ToYaml(options_));
   const int resume_from = std::min(n, tile_map.next_frame());
@@ -83,8 +83,7 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
     LogInfo(StrCat("reconstruct: ", map_dir, " already holds all ", n, " frames"));
   }
 
-  // --- PatchMatch + refiner + fusion
-  // ---------------------------------------------------------------
+  // --- Depth stage and fusion ---------------------------------------------------------------------
   fusion::StreamingFusion fusion(options_.fusion);
   if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());
 
