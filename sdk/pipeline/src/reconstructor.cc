@@ -83,7 +83,7 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
     LogInfo(StrCat("reconstruct: ", map_dir, " already holds all ", n, " frames"));
   }
 
-  // --- Depth stage and fusion ---------------------------------------------------------------------
+  // --- Depth stage and fusion ------------------------------------------------------------------
   fusion::StreamingFusion fusion(options_.fusion);
   if (!tile_map.resume_state().empty()) fusion.RestoreState(tile_map.resume_state());
 
