@@ -110,12 +110,8 @@ void BindDataset(py::module_& m) {
   m.def(
       "downsample",
       [](const Sequence& sequence, int factor) {
-        try {
-          py::gil_scoped_release release;
-          return studies::DownsampleSequence(sequence, factor);
-        } catch (const std::invalid_argument& e) {
-          throw py::value_error(e.what());
-        }
+        py::gil_scoped_release release;
+        return studies::DownsampleSequence(sequence, factor);  // another factor: ValueError
       },
       py::arg("sequence"), py::arg("factor"),
       "The sequence at 1 / factor resolution (1, 2, 4 or 8): images, masks, stereo partners and "

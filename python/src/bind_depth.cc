@@ -1,14 +1,9 @@
 // PatchMatch on a sequence (or a range of its frames), optionally seeded from numpy arrays.
 #include <pybind11/stl.h>
 
-#include <memory>
-
 #include "common.h"
 #include "urbanmvs/core/maps.h"
-#include "urbanmvs/mvs/patch_match.h"
-#include "urbanmvs/pipeline/config_sections.h"
 #include "urbanmvs/pipeline/reconstructor.h"
-#include "urbanmvs/refine/graph_refiner.h"
 #include "urbanmvs/sensors/sample_provider.h"
 
 namespace urbanmvs::python {
@@ -37,21 +32,8 @@ SparseDepth ToSamples(const py::handle& value, size_t frame) {
 py::list RunPatchMatch(const Sequence& sequence, const py::object& config,
                        const py::object& backend, const py::object& frames, const py::object& seeds,
                        bool seeds_fallback) {
-  const io::Config c = ToConfig(config);
-  mvs::PatchMatchOptions options;
-  refine::RefinerOptions refine_options;
-  c.Read("patch_match", &options);
-  c.Read("refine", &refine_options);
-  c.CheckNoUnusedKeys(pipeline::ConfigSections());
-  if (!backend.is_none() && !mvs::FromString(backend.cast<std::string>(), &options.backend)) {
-    throw py::value_error("backend: expected 'cpu' or 'cuda', got '" + backend.cast<std::string>() +
-                          "'");
-  }
-  refine_options.backend = options.backend;
-  std::string error;
-  if (!options.Check(&error)) throw py::value_error("patch_match." + error);
-  if (!refine_options.Check(&error)) throw py::value_error("refine." + error);
-
+  pipeline::ReconstructOptions options = ReadOptions(config, "", backend);
+  options.seeds = nullptr;  // seeds come from `seeds` only
   int begin = 0, end = sequence.size();
   if (!frames.is_none()) {
     const auto range = frames.cast<std::pair<int, int>>();
@@ -63,7 +45,7 @@ py::list RunPatchMatch(const Sequence& sequence, const py::object& config,
     }
   }
   const Sequence part = pipeline::SubSequence(sequence, begin, end);
-  std::unique_ptr<sensors::SeedProvider> provider;
+
   if (!seeds.is_none()) {
     const py::sequence list = seeds.cast<py::sequence>();
     if (static_cast<int>(list.size()) != sequence.size()) {
@@ -77,23 +59,14 @@ py::list RunPatchMatch(const Sequence& sequence, const py::object& config,
     }
     sensors::SampleSeedOptions seed_options;
     seed_options.fall_back_to_seeds = seeds_fallback;
-    try {
-      provider = sensors::MakeSampleSeedProvider(std::move(samples), seed_options);
-    } catch (const std::invalid_argument& e) {
-      throw py::value_error(e.what());
-    }
+    options.seeds = sensors::MakeSampleSeedProvider(std::move(samples), seed_options);
   }
 
-  mvs::PatchMatch patch_match(options);
-  std::unique_ptr<refine::GraphRefiner> refiner;
-  if (options.refine) {
-    refiner = std::make_unique<refine::GraphRefiner>(refine_options);
-    patch_match.SetRefiner(refiner.get());
-  }
-  std::vector<DepthNormalMaps> maps;
+  const pipeline::Reconstructor reconstructor(options);  // bad options: ValueError
+  std::vector<DepthNormalMaps> maps(part.size());
   {
     py::gil_scoped_release release;
-    maps = patch_match.Run(part, provider ? sensors::MakeSeedFunction(*provider, part) : nullptr);
+    reconstructor.Estimate(part, [&](int i, DepthNormalMaps&& m) { maps[i] = std::move(m); });
   }
   py::list out;
   for (DepthNormalMaps& m : maps) {

@@ -95,10 +95,7 @@ void BindEval(py::module_& m) {
         for (const std::string& name : providers)
           list.push_back({name, sensors::CreateSeedProvider(name, c)});
         c.CheckNoUnusedKeys(pipeline::ConfigSections());
-        if (!backend.is_none() &&
-            !mvs::FromString(backend.cast<std::string>(), &study.patch_match.backend)) {
-          throw py::value_error("backend: expected 'cpu' or 'cuda'");
-        }
+        ReadBackend(backend, &study.patch_match.backend);
         study.counts = counts;
         study.seed_fraction = seed_fraction;
         refine_options.backend = study.patch_match.backend;

@@ -11,18 +11,6 @@
 namespace urbanmvs::python {
 namespace {
 
-pipeline::ReconstructOptions ReadOptions(const py::object& config, const std::string& seeds,
-                                         const py::object& backend) {
-  const io::Config c = ToConfig(config);
-  pipeline::ReconstructOptions o = pipeline::ReadReconstructOptions(c, seeds);
-  c.CheckNoUnusedKeys(pipeline::ConfigSections());
-  if (!backend.is_none() && !mvs::FromString(backend.cast<std::string>(), &o.patch_match.backend)) {
-    throw py::value_error("backend: expected 'cpu' or 'cuda', got '" + backend.cast<std::string>() +
-                          "'");
-  }
-  return o;
-}
-
 py::dict Report(const pipeline::ReconstructReport& r) {
   py::dict d;
   d["frames"] = r.frames;
@@ -59,19 +47,15 @@ void BindPipeline(py::module_& m) {
     sequence = r.load("kitti/sequences/04")
     report = r.run(sequence, "map_04", progress=lambda done, total: print(done, total))
 )")
-      .def(
-          py::init([](const py::object& config, const std::string& seeds,
-                      const py::object& backend) {
-            try {
-              return std::make_unique<pipeline::Reconstructor>(ReadOptions(config, seeds, backend));
-            } catch (const std::invalid_argument& e) {
-              throw py::value_error(e.what());
-            }
-          }),
-          py::arg("config") = py::none(), py::arg("seeds") = "", py::arg("backend") = py::none(),
-          "config: None, a YAML path or a dict of sections; seeds: a provider name (none, lidar, "
-          "stereo, keypoints, tracked_keypoints) overriding seeds.provider; backend: 'cpu' or "
-          "'cuda'.")
+      .def(py::init([](const py::object& config, const std::string& seeds,
+                       const py::object& backend) {
+             // Bad options: std::invalid_argument, which pybind11 raises as ValueError.
+             return std::make_unique<pipeline::Reconstructor>(ReadOptions(config, seeds, backend));
+           }),
+           py::arg("config") = py::none(), py::arg("seeds") = "", py::arg("backend") = py::none(),
+           "config: None, a YAML path or a dict of sections; seeds: a provider name (none, lidar, "
+           "stereo, keypoints, tracked_keypoints) overriding seeds.provider; backend: 'cpu' or "
+           "'cuda'.")
       .def_property_readonly(
           "config", [](const pipeline::Reconstructor& r) { return pipeline::ToYaml(r.options()); },
           "The options the reconstructor runs with, as a config (YAML text; it reads back).")

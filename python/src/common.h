@@ -11,6 +11,8 @@
 
 #include "urbanmvs/core/image.h"
 #include "urbanmvs/io/config.h"
+#include "urbanmvs/mvs/patch_match_options.h"
+#include "urbanmvs/pipeline/reconstruct_options.h"
 
 namespace urbanmvs::python {
 
@@ -48,5 +50,14 @@ Image<T> ToImage(const py::array& array, const char* what) {
 // A config from a Python value: None (every default), a path to a YAML file, or a dict of sections
 // ({"patch_match": {"backend": "cpu"}}, keys as in configs/default.yaml).
 io::Config ToConfig(const py::object& config);
+
+// `backend` ("cpu", "cuda"; None keeps *out) into *out; ValueError for another name.
+void ReadBackend(const py::object& backend, mvs::Backend* out);
+
+// The pipeline's options from a Python config (ToConfig; unknown keys are an InputError), the seed
+// provider `seeds` ("" = the config's seeds.provider) and `backend` (ReadBackend). Not checked:
+// pipeline::Reconstructor does that.
+pipeline::ReconstructOptions ReadOptions(const py::object& config, const std::string& seeds,
+                                         const py::object& backend);
 
 }  // namespace urbanmvs::python

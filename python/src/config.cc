@@ -15,4 +15,20 @@ io::Config ToConfig(const py::object& config) {
   return io::Config::Load(path);
 }
 
+void ReadBackend(const py::object& backend, mvs::Backend* out) {
+  if (backend.is_none()) return;
+  const std::string name = backend.cast<std::string>();
+  if (!mvs::FromString(name, out))
+    throw py::value_error("backend: expected 'cpu' or 'cuda', got '" + name + "'");
+}
+
+pipeline::ReconstructOptions ReadOptions(const py::object& config, const std::string& seeds,
+                                         const py::object& backend) {
+  const io::Config c = ToConfig(config);
+  pipeline::ReconstructOptions o = pipeline::ReadReconstructOptions(c, seeds);
+  c.CheckNoUnusedKeys(pipeline::ConfigSections());
+  ReadBackend(backend, &o.patch_match.backend);
+  return o;
+}
+
 }  // namespace urbanmvs::python

@@ -1,7 +1,7 @@
 // import urbanmvs: the SDK's engine for Python (datasets, PatchMatch, seeds, the Reconstructor,
 // maps, metrics). Errors keep the library's message: InputError (bad files, bad config values) is
 // urbanmvs.InputError, a ValueError; UnsupportedError (e.g. the CUDA backend without a GPU) is
-// urbanmvs.UnsupportedError, a RuntimeError; bad options raise ValueError.
+// urbanmvs.UnsupportedError, a RuntimeError; bad options (std::invalid_argument) raise ValueError.
 #include "common.h"
 #include "urbanmvs/core/error.h"
 

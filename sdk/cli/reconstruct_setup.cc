@@ -19,7 +19,6 @@ ReconstructSetup ReadReconstructSetup(const Args& args) {
   if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &o.patch_match.backend)) {
     throw UsageError("--backend: expected cpu or cuda, got '" + args.Get("backend") + "'");
   }
-  o.refine.backend = o.patch_match.backend;  // the refiner runs where PatchMatch keeps the maps
   const auto range = args.GetRange("frames", {o.dataset.first_frame, o.dataset.last_frame});
   o.dataset.first_frame = range.first;
   o.dataset.last_frame = range.second;
