@@ -1,9 +1,10 @@
 # Seed providers (SLAM keypoints, the built-in KLT tracker, LiDAR Delaunay planes, stereo SGBM, samples the caller
 # holds) and the seed-quality controls. Sits on core, io (COLMAP/PLY readers, config) and eval (occlusion filter,
-# metrics); OpenCV does the corner tracking and the stereo matching. The seed study is in studies/.
+# metrics); OpenCV does the corner tracking, the stereo matching and the edge-aware fill. The seed study is in studies/.
 urbanmvs_add_library(sensors
   SOURCES
     src/densify.cc
+    src/edge_aware_fill.cc
     src/keypoint_provider.cc
     src/keypoint_projection.cc
     src/keypoint_readers.cc
@@ -27,7 +28,7 @@ urbanmvs_add_library(sensors
 # URBANMVS_STATIC_DEPS links its static archives instead (with the reference LAPACK/BLAS and the Fortran runtime
 # they need); what stays shared is libtbb and libGLX (no static archives exist), which
 # ../shared/tools/bundle-for-device packs with the binaries (see sensors/README.md, "Running on another machine").
-set(sensors_opencv_modules calib3d video features2d flann imgproc core)
+set(sensors_opencv_modules ximgproc calib3d video features2d flann imgproc core)
 set(sensors_opencv_libs ${OpenCV_LIBS})
 if(URBANMVS_STATIC_DEPS)
   set(static_ok ON)

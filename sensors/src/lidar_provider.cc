@@ -50,6 +50,10 @@ bool LidarSeedOptions::Check(std::string* error) const {
     return false;
   }
   URBANMVS_CHECK_OPTION(window >= 1 && window % 2 == 1, window, "must be odd and >= 1");
+  if (!fill.Check(error)) {
+    if (error != nullptr) *error = "fill." + *error;
+    return false;
+  }
   if (!quality.Check(error)) {
     if (error != nullptr) *error = "quality." + *error;
     return false;
@@ -195,6 +199,10 @@ class LidarSeedProvider : public SeedProvider {
 
   // A LiDAR scan interpolated is accurate to a few percent (docs/BENCHMARKS.md).
   bool FallBackToSeeds() const override { return true; }
+  ImageF FallbackDepth(const SeedResult& result, const Frame& frame) const override {
+    return EdgeAwareFill(result.map, result.samples, frame.image, frame.camera,
+                         SeedOnlyDepth(result.samples, frame), options_.fill);
+  }
 
  private:
   LidarSeedOptions options_;

@@ -16,6 +16,10 @@ ImageF SeedProvider::SeedOnlyDepth(const SparseDepth& samples, const Frame& fram
   return InterpolateSamples(samples, frame.camera);
 }
 
+ImageF SeedProvider::FallbackDepth(const SeedResult& result, const Frame& frame) const {
+  return SeedOnlyDepth(result.samples, frame);
+}
+
 void SeedProvider::set_quality(const SeedQualityOptions& quality) {
   if (std::string error; !quality.Check(&error)) {
     throw std::invalid_argument("SeedQualityOptions: " + error);
@@ -46,8 +50,7 @@ SeedResult SeedProvider::Compute(const Sequence& sequence, int frame) const {
   result.samples =
       quality_.IsIdentity() ? std::move(raw) : ApplySeedQuality(raw, f.camera, quality_, f.index);
   result.map = Rasterize(result.samples, f);
-  if (!result.map.empty() && FallBackToSeeds())
-    result.map.fallback = SeedOnlyDepth(result.samples, f);
+  if (!result.map.empty() && FallBackToSeeds()) result.map.fallback = FallbackDepth(result, f);
   return result;
 }
 

@@ -116,22 +116,22 @@ std::vector<SeedStudyRun> RunOne(const StudyData& data, sensors::SeedProvider* p
   const Sequence& seq = data.seed_sequence;
   std::mutex mutex;
   double samples = 0, seeded = 0;
-  // Per frame, until its result is scored: its seeds.
-  std::map<int, SeedMap> seed_maps;
+  // Per frame, until its result is scored: its seeds, and the seeds alone (no image).
+  std::map<int, std::pair<SeedMap, ImageF>> seed_maps;
   mvs::PatchMatch::SeedFunction seed_fn;
   if (provider != nullptr) {
     seed_fn = [&](int frame, const Frame&) {
       sensors::SeedResult r = provider->Compute(seq, frame);
-      // Kept for scoring, with the seeds alone also where PatchMatch does not fall back to them.
-      SeedMap kept = r.map;
-      if (!kept.empty() && kept.fallback.empty())
-        kept.fallback = provider->SeedOnlyDepth(r.samples, seq.frames[frame]);
+      // Kept for scoring: the map as PatchMatch gets it, and the seeds alone (the image-free
+      // baseline, whatever the provider's fallback makes of the image).
+      std::pair<SeedMap, ImageF> kept{r.map, ImageF()};
+      if (!kept.first.empty()) kept.second = provider->SeedOnlyDepth(r.samples, seq.frames[frame]);
       const double pixels =
           static_cast<double>(seq.frames[frame].camera.width) * seq.frames[frame].camera.height;
       std::lock_guard<std::mutex> lock(mutex);
       samples += static_cast<double>(r.samples.size());
       seeded += r.map.empty() ? 0.0 : static_cast<double>(r.map.NumSeeded()) / pixels;
-      if (!kept.empty()) seed_maps[frame] = std::move(kept);
+      if (!kept.first.empty()) seed_maps[frame] = std::move(kept);
       return std::move(r.map);
     };
   }
@@ -150,11 +150,13 @@ std::vector<SeedStudyRun> RunOne(const StudyData& data, sensors::SeedProvider* p
       [&](int frame, DepthNormalMaps&& maps) {
         progress.Advance();
         SeedMap seeds;
+        ImageF alone;
         {
           std::lock_guard<std::mutex> lock(mutex);
           auto it = seed_maps.find(frame);
           if (it != seed_maps.end()) {
-            seeds = std::move(it->second);
+            seeds = std::move(it->second.first);
+            alone = std::move(it->second.second);
             seed_maps.erase(it);
           }
         }
@@ -172,6 +174,7 @@ std::vector<SeedStudyRun> RunOne(const StudyData& data, sensors::SeedProvider* p
           f.frame = frame;
           f.maps = &maps;
           f.seeds = seeds.empty() ? nullptr : &seeds;
+          f.seeds_only = alone.empty() ? nullptr : &alone;
           f.ground_truth = &gt;
           f.eval_mask = &mask;
           options.on_frame(f);
@@ -180,9 +183,9 @@ std::vector<SeedStudyRun> RunOne(const StudyData& data, sensors::SeedProvider* p
         {
           // No seeds for this frame: the seeds alone say nothing (completeness 0 there).
           const ImageF none(mask.width(), mask.height(), 1, 0.f);
-          seeds_only.Add(seq.frames[frame].name,
-                         eval::ComputeDepthMetrics(seeds.fallback.empty() ? none : seeds.fallback,
-                                                   gt, options.metrics, mask));
+          seeds_only.Add(
+              seq.frames[frame].name,
+              eval::ComputeDepthMetrics(alone.empty() ? none : alone, gt, options.metrics, mask));
         }
         if (seeds.empty()) return;
         // The evaluation mask split by the seed map (0 = not scored).

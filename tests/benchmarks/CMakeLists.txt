@@ -24,3 +24,5 @@ endif()
 urbanmvs_add_benchmark(seed_fallback_benchmark SOURCES seed_fallback_benchmark.cc
   DEPS urbanmvs::sensors urbanmvs::studies urbanmvs::mvs urbanmvs::refine urbanmvs::io urbanmvs::eval urbanmvs::gpu
     urbanmvs_cli_args)
+urbanmvs_add_benchmark(seed_fill_benchmark SOURCES seed_fill_benchmark.cc
+  DEPS urbanmvs::sensors urbanmvs::io urbanmvs::eval urbanmvs_cli_args)

@@ -1,9 +1,9 @@
 // How a seeded run should keep its seeds: one seed-study run (PatchMatch with LiDAR seeds, the
 // configured schedule and refiner, seed_fallback_cost forced to 0 so the maps are PatchMatch's own)
-// scored as it is, as the seeds alone, and with mvs::ApplySeedFallback at a grid of settings, some
-// with the multi-view consistency of PatchMatch's depth (>= k of the 4 temporal neighbours agree,
-// BASELINES.md's mv-filter) as a further condition for a reliable pixel. Prints a table and
-// writes JSON.
+// scored as it is, as the seeds alone, as the provider's fallback alone, and with
+// mvs::ApplySeedFallback at a grid of settings, some with the multi-view consistency of
+// PatchMatch's depth (>= k of the 4 temporal neighbours agree, BASELINES.md's mv-filter) as a
+// further condition for a reliable pixel. Prints a table and writes JSON.
 //
 //   seed_fallback_benchmark DATASET [--config FILE] [--backend cpu|cuda] [--frames A:B]
 //                           [--downscale N] [--seed-fraction F] [--count N|all] [--json OUT]
@@ -35,9 +35,10 @@ namespace {
 
 struct Variant {
   std::string name;
-  float max_cost = 0;      // 0 = PatchMatch as it is
-  int min_consistent = 0;  // multi-view consistent sources PatchMatch's depth needs to count
-  bool seeds_only = false;
+  float max_cost = 0;       // 0 = PatchMatch as it is
+  int min_consistent = 0;   // multi-view consistent sources PatchMatch's depth needs to count
+  bool seeds_only = false;  // the seeds alone, no image
+  bool fill_only = false;   // the provider's fallback alone (the planes, the gaps filled)
   eval::MetricsAccumulator all;
   double inside = 0, outside = 0;  // AbsRel sums over frames, inside / outside the seed planes
   int frames = 0;
@@ -46,6 +47,7 @@ struct Variant {
 struct KeptFrame {
   DepthNormalMaps maps;
   SeedMap seeds;
+  ImageF seeds_only;
   ImageF gt;
   ImageU8 mask;
 };
@@ -98,6 +100,7 @@ int Run(int argc, char** argv) {
     KeptFrame k;
     k.maps = *f.maps;
     if (f.seeds != nullptr) k.seeds = *f.seeds;
+    if (f.seeds_only != nullptr) k.seeds_only = *f.seeds_only;
     k.gt = *f.ground_truth;
     k.mask = *f.eval_mask;
     kept[f.frame] = std::move(k);
@@ -129,6 +132,10 @@ int Run(int argc, char** argv) {
   alone.name = "seeds alone";
   alone.seeds_only = true;
   variants.push_back(alone);
+  Variant fill;
+  fill.name = "the fallback alone";
+  fill.fill_only = true;
+  variants.push_back(fill);
   for (int k : {0, 1, 2, 3}) {
     // (cost < 2 accepts every pixel that some view sees: then the multi-view check decides.)
     for (float c : {0.1f, 0.2f, 0.3f, 0.4f, 0.6f, 2.0f}) {
@@ -155,6 +162,8 @@ int Run(int argc, char** argv) {
       DepthNormalMaps m;
       const ImageF* depth = &k.maps.depth;
       if (v.seeds_only) {
+        depth = &k.seeds_only;
+      } else if (v.fill_only) {
         depth = &k.seeds.fallback;
       } else if (v.max_cost > 0.f) {
         m = k.maps;

@@ -228,11 +228,10 @@ SeedRuns FivePercentSeeds(const Sequence& full) {
   return {runs[0], runs[1], runs[2]};
 }
 
-// KITTI odometry 04, frames 5..16 at 306 x 92. Measured (2026-12-22, kitti.yaml with the seed
-// fallback: cost 0.2, 2 views, and the road plane): unseeded Abs Rel 0.1018, RMSE 7.02 m (0.2015,
-// 11.21 m before the road plane); the seeds alone 0.0620, 3.184 m; seeded PatchMatch 0.0591,
-// 3.205 m. Before the fallback (the seeds only guided PatchMatch) the seeded run had 0.0714,
-// 6.07 m: worse than its seeds.
+// KITTI odometry 04, frames 5..16 at 306 x 92. Measured (2026-12-22, kitti.yaml, the fallback's
+// gaps filled along the image's edges): unseeded Abs Rel 0.1012, RMSE 6.97 m; the seeds alone
+// 0.0620, 3.184 m; seeded PatchMatch 0.0541, 3.209 m (0.0591, 3.205 m with the linear
+// interpolation as the fallback; 0.0714, 6.07 m before any fallback: worse than its seeds).
 TEST(KittiSeeds, FivePercentLidarSeedsBeatTheirInterpolationOnTheHighway) {
   URBANMVS_REQUIRE_DATA(dir, "kitti_odometry_04");
   const SeedRuns r = FivePercentSeeds(ReadKitti(dir, 5, 16, true));
@@ -240,8 +239,8 @@ TEST(KittiSeeds, FivePercentLidarSeedsBeatTheirInterpolationOnTheHighway) {
   EXPECT_EQ(r.alone.metrics.num_gt, r.lidar.metrics.num_gt);
   EXPECT_GT(r.lidar.mean_samples, 300);
   EXPECT_LE(r.lidar.metrics.abs_rel, 0.7 * r.none.metrics.abs_rel);
-  // The images add to the LiDAR: a lower Abs Rel than the seeds alone, the RMSE within 2 %.
-  EXPECT_LT(r.lidar.metrics.abs_rel, 0.98 * r.alone.metrics.abs_rel);
+  // The images add to the LiDAR: an Abs Rel 8 % below the seeds alone, the RMSE within 2 %.
+  EXPECT_LT(r.lidar.metrics.abs_rel, 0.92 * r.alone.metrics.abs_rel);
   EXPECT_LT(r.lidar.metrics.rmse, 1.02 * r.alone.metrics.rmse);
   // Inside the seed planes the result is the seeds' own accuracy.
   EXPECT_GT(r.lidar.seed_abs_rel, 0.0);
@@ -250,10 +249,8 @@ TEST(KittiSeeds, FivePercentLidarSeedsBeatTheirInterpolationOnTheHighway) {
 }
 
 // KITTI raw drive 0013 (city), frames 10..21 at 310 x 93. Measured (2026-12-22, same config):
-// unseeded Abs Rel 0.275, RMSE 8.03 m (0.927, 17.6 m before the road plane); the seeds alone
-// 0.0840, 3.833 m; seeded PatchMatch 0.0819, 3.815 m. Here the images add little to the LiDAR yet
-// (docs/BENCHMARKS.md): the test asserts the small gain and the seeds' accuracy inside their
-// planes.
+// unseeded Abs Rel 0.278, RMSE 8.10 m; the seeds alone 0.0840, 3.833 m; seeded PatchMatch 0.0685,
+// 3.668 m (0.0819, 3.815 m with the linear interpolation as the fallback).
 TEST(KittiSeeds, FivePercentLidarSeedsBeatTheirInterpolationOnACityStreet) {
   URBANMVS_REQUIRE_DATA(
       drive, "kitti_raw_2011_09_26_drive_0013_f0-59/2011_09_26/2011_09_26_drive_0013_sync");
@@ -263,8 +260,8 @@ TEST(KittiSeeds, FivePercentLidarSeedsBeatTheirInterpolationOnACityStreet) {
   d.load_scans = true;
   const SeedRuns r = FivePercentSeeds(io::ReadDataset(drive, d));
   EXPECT_LE(r.lidar.metrics.abs_rel, 0.3 * r.none.metrics.abs_rel);
-  EXPECT_LT(r.lidar.metrics.abs_rel, r.alone.metrics.abs_rel);
-  EXPECT_LT(r.lidar.metrics.rmse, 1.02 * r.alone.metrics.rmse);
+  EXPECT_LT(r.lidar.metrics.abs_rel, 0.9 * r.alone.metrics.abs_rel);
+  EXPECT_LT(r.lidar.metrics.rmse, 0.98 * r.alone.metrics.rmse);
   EXPECT_LT(r.lidar.abs_rel_seeded, 1.1 * r.lidar.seed_abs_rel);
 }
 

@@ -3,12 +3,14 @@
 // pixel the nearest point is kept; the occlusion filter of the ground-truth protocol
 // (eval::OcclusionFilter: a point with a clearly nearer point in its window is hidden from the
 // camera) drops what the camera cannot see; the survivors, at their exact sub-pixel projections,
-// are Delaunay-triangulated into planes (TriangulateSamples) or densified.
+// are Delaunay-triangulated into planes (TriangulateSamples) or densified. Where PatchMatch is
+// unreliable it falls back to the planes, the gaps between them filled along the image's edges.
 #pragma once
 
 #include <memory>
 #include <string>
 
+#include "urbanmvs/sensors/edge_aware_fill.h"
 #include "urbanmvs/sensors/seed_provider.h"
 #include "urbanmvs/sensors/triangle_planes.h"
 
@@ -40,6 +42,9 @@ struct LidarSeedOptions {
   LidarSeedMode mode = LidarSeedMode::kTriangles;
   TrianglePlaneOptions triangles;  // section "triangles"
   int window = 5;                  // kDensify: window side, pixels, odd, >= 1
+  // PatchMatch's fallback between the seed planes: the gaps filled along the frame's image edges
+  // (fill.lambda 0: the seeds' linear interpolation, as SeedOnlyDepth).
+  EdgeAwareFillOptions fill;  // section "fill"
   SeedQualityOptions quality;
 
   bool Check(std::string* error) const;
@@ -55,6 +60,7 @@ void VisitFields(LidarSeedOptions& o, V& v) {
   v("mode", o.mode);
   v.Section("triangles", o.triangles);
   v("window", o.window);
+  v.Section("fill", o.fill);
   v.Section("quality", o.quality);
 }
 

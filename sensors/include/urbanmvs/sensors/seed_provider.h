@@ -37,7 +37,7 @@ struct SeedResult {
   SparseDepth samples;
   size_t num_raw_samples = 0;  // before the quality controls
   // frame.camera.width x height; empty when the provider has no seeds for the frame (random init).
-  // Its `fallback` is SeedOnlyDepth(samples) where the provider trusts its seeds alone
+  // Its `fallback` is FallbackDepth() where the provider trusts its seeds alone
   // (FallBackToSeeds()), else empty.
   SeedMap map;
 };
@@ -71,16 +71,20 @@ class SeedProvider {
   virtual SeedMap Rasterize(const SparseDepth& samples, const Frame& frame) const = 0;
 
   // The seeds alone as a depth at every pixel of `frame`, no image used: the seed-only baseline of
-  // the seed study and PatchMatch's fallback where its own result is unreliable. The default is
+  // the seed study. The default is
   // InterpolateSamples (linear over the samples' Delaunay triangles, nearest sample outside them);
   // dense providers (stereo) fill their holes with the nearest valid pixel instead. Thread-safe.
   virtual ImageF SeedOnlyDepth(const SparseDepth& samples, const Frame& frame) const;
-  // Whether PatchMatch's unreliable pixels take SeedOnlyDepth() (SeedMap::fallback, see
+  // Whether PatchMatch's unreliable pixels take FallbackDepth() (SeedMap::fallback, see
   // mvs/seed_fallback.h). True for sensors whose seeds alone make an accurate map (LiDAR, stereo);
   // the default is false: a few hundred keypoints interpolate worse than PatchMatch matches.
   virtual bool FallBackToSeeds() const { return false; }
+  // The depth PatchMatch falls back to: the seeds with whatever help the frame's own image gives
+  // (LiDAR: its planes, the gaps filled along the image's edges, sensors/edge_aware_fill.h). The
+  // default is SeedOnlyDepth(). Thread-safe.
+  virtual ImageF FallbackDepth(const SeedResult& result, const Frame& frame) const;
 
-  // Samples -> drop masked pixels -> quality controls -> Rasterize, and SeedOnlyDepth as the map's
+  // Samples -> drop masked pixels -> quality controls -> Rasterize, and FallbackDepth as the map's
   // fallback where FallBackToSeeds() (computed only then). Thread-safe after Prepare().
   SeedResult Compute(const Sequence& sequence, int frame) const;
 

@@ -34,7 +34,10 @@ struct SeedStudyFrame {
   double noise_percent = 0;
   int frame = 0;                          // index into the sequence
   const DepthNormalMaps* maps = nullptr;  // PatchMatch's result
-  const SeedMap* seeds = nullptr;         // the frame's seeds (planes, fallback); null unseeded
+  // The frame's seeds as PatchMatch had them (planes, fallback); null unseeded.
+  const SeedMap* seeds = nullptr;
+  // The seeds alone, no image used (SeedProvider::SeedOnlyDepth); null unseeded.
+  const ImageF* seeds_only = nullptr;
   const ImageF* ground_truth = nullptr;
   const ImageU8* eval_mask = nullptr;  // 0 = not scored
 };

@@ -1,0 +1,152 @@
+// How to fill the gaps between seed planes without PatchMatch: the seeds' linear interpolation in
+// the image (the seed-only baseline) against sensors::EdgeAwareFill, which follows the image's
+// edges, at a grid of settings. LiDAR seeds as in the seed study (the same split of every scan into
+// seeds and held-out points, scored on the held-out points). Prints a table and writes JSON.
+//
+//   seed_fill_benchmark DATASET [--config FILE] [--frames A:B] [--seed-fraction F] [--json OUT]
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "benchmark_main.h"
+#include "urbanmvs/core/log.h"
+#include "urbanmvs/eval/depth_metrics.h"
+#include "urbanmvs/eval/lidar_ground_truth.h"
+#include "urbanmvs/eval/metrics_accumulator.h"
+#include "urbanmvs/eval/scan_split.h"
+#include "urbanmvs/io/config.h"
+#include "urbanmvs/io/dataset.h"
+#include "urbanmvs/sensors/edge_aware_fill.h"
+#include "urbanmvs/sensors/seed_provider.h"
+
+using namespace urbanmvs;
+
+namespace {
+
+struct Variant {
+  std::string name;
+  bool planes = true;  // seed planes where valid, else the fill
+  sensors::EdgeAwareFillOptions fill;
+  eval::MetricsAccumulator all;
+  double inside = 0, outside = 0;
+  int frames = 0;
+};
+
+int Run(int argc, char** argv) {
+  cli::Args args(argc, argv, {"config", "frames", "seed-fraction", "json", "lambdas", "sigmas"},
+                 {"quiet"});
+  if (args.Help() || args.Positional().size() != 1) {
+    std::cout << "usage: seed_fill_benchmark DATASET [--config FILE] [--frames A:B]\n"
+                 "  [--seed-fraction F] [--lambdas a,b,..] [--sigmas a,b,..] [--json OUT]\n";
+    return args.Help() ? 0 : 2;
+  }
+  if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
+  const std::string path = args.Positional()[0];
+  const io::Config config =
+      args.Has("config") ? io::Config::Load(args.Get("config")) : io::Config();
+  io::DatasetOptions dataset;
+  config.Read("dataset", &dataset);
+  const auto range = args.GetRange("frames", {dataset.first_frame, dataset.last_frame});
+  dataset.first_frame = range.first;
+  dataset.last_frame = range.second;
+  dataset.load_scans = true;
+  const double fraction = args.GetDouble("seed-fraction", 0.05);
+  const Sequence seq = io::ReadDataset(path, dataset);
+
+  std::vector<Variant> variants(2);
+  variants[0].name = "seeds alone (linear)";
+  variants[0].planes = false;
+  variants[1].name = "planes + linear";
+  auto list = [&](const char* key, std::vector<double> values) {
+    if (!args.Has(key)) return values;
+    values.clear();
+    std::stringstream text(args.Get(key));
+    for (std::string v; std::getline(text, v, ',');) values.push_back(std::stod(v));
+    return values;
+  };
+  variants[1].fill.lambda = 0;
+  for (double lambda : list("lambdas", {30, 100, 300})) {
+    for (double sigma : list("sigmas", {4, 6, 8})) {
+      Variant v;
+      v.fill.lambda = lambda;
+      v.fill.sigma_color = sigma;
+      v.name = StrCat("edge-aware lambda ", lambda, " sigma ", sigma);
+      variants.push_back(v);
+    }
+  }
+
+  Sequence seed_seq = seq;
+  std::vector<ImageU8> masks;
+  std::vector<ImageF> gts;
+  for (int i = 0; i < seq.size(); ++i) {
+    const Frame& f = seq.frames[i];
+    const eval::ScanSplit split =
+        eval::SplitScan(seq.scans[i], seq.T_camera_lidar, f.camera, fraction, 2026 + f.index);
+    seed_seq.scans[i] = split.seed_points;
+    masks.push_back(split.eval_mask);
+    eval::LidarDepthOptions gt;
+    gt.occlusion_window = eval::ScaledOcclusionWindow(f.camera.fx);
+    gts.push_back(eval::GroundTruthFromLidar(seq.scans[i], seq.T_camera_lidar, f.camera, gt));
+  }
+  auto provider = sensors::CreateSeedProvider("lidar", config);
+  provider->Prepare(seed_seq);
+  const eval::EvalOptions metrics;
+  for (int i = 0; i < seq.size(); ++i) {
+    const Frame& f = seq.frames[i];
+    const sensors::SeedResult r = provider->Compute(seed_seq, i);
+    if (r.map.empty()) continue;
+    const ImageF linear = provider->SeedOnlyDepth(r.samples, f);
+    const ImageU8& mask = masks[i];
+    ImageU8 inside(mask.width(), mask.height(), 1, 0), outside = inside;
+    for (int y = 0; y < mask.height(); ++y)
+      for (int x = 0; x < mask.width(); ++x)
+        if (mask(x, y) != 0) (r.map.valid(x, y) != 0 ? inside : outside)(x, y) = 255;
+    for (Variant& v : variants) {
+      const ImageF depth =
+          v.planes ? sensors::EdgeAwareFill(r.map, r.samples, f.image, f.camera, linear, v.fill)
+                   : linear;
+      v.all.Add(f.name, eval::ComputeDepthMetrics(depth, gts[i], metrics, mask));
+      v.inside += eval::ComputeDepthMetrics(depth, gts[i], metrics, inside).abs_rel;
+      v.outside += eval::ComputeDepthMetrics(depth, gts[i], metrics, outside).abs_rel;
+      ++v.frames;
+    }
+    if (args.Has("quiet")) continue;
+    std::fprintf(stderr, "\rframe %d/%d", i + 1, seq.size());
+  }
+  std::fprintf(stderr, "\n");
+  std::printf("seed fill: %s, %d frames of %dx%d, LiDAR seeds (fraction %.2f)\n", path.c_str(),
+              seq.size(), seq.frames[0].camera.width, seq.frames[0].camera.height, fraction);
+  std::printf("%-36s %8s %8s %8s %8s %8s\n", "variant", "AbsRel", "RMSE", "compl", "inside",
+              "outside");
+  std::ofstream json;
+  if (args.Has("json")) json.open(args.Get("json"));
+  if (json)
+    json << "{\"dataset\": \"" << path << "\", \"seed_fraction\": " << fraction
+         << ", \"variants\": [";
+  bool first = true;
+  for (const Variant& v : variants) {
+    const eval::DepthMetrics m = v.all.Mean();
+    const double in = v.frames ? v.inside / v.frames : 0, out = v.frames ? v.outside / v.frames : 0;
+    std::printf("%-36s %8.4f %8.3f %8.3f %8.4f %8.4f\n", v.name.c_str(), m.abs_rel, m.rmse,
+                m.completeness, in, out);
+    if (json) {
+      json << (first ? "" : ",") << "\n  {\"name\": \"" << v.name
+           << "\", \"abs_rel\": " << m.abs_rel << ", \"rmse\": " << m.rmse
+           << ", \"completeness\": " << m.completeness << ", \"abs_rel_inside\": " << in
+           << ", \"abs_rel_outside\": " << out << "}";
+      first = false;
+    }
+  }
+  if (json) json << "\n]}\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return urbanmvs::benchmarks::BenchmarkMain("seed_fill_benchmark", Run, argc, argv);
+}
