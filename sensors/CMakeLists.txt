@@ -19,6 +19,7 @@ urbanmvs_add_library(sensors
     src/seed_quality.cc
     src/stereo_depth.cc
     src/stereo_provider.cc
+    src/track_refinement.cc
     src/tracked_keypoint_provider.cc
     src/triangle_planes.cc
     src/triangulation.cc

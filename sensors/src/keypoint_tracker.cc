@@ -26,6 +26,11 @@ bool KeypointTrackerOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GT(max_reprojection_error, 0.0);
   URBANMVS_CHECK_OPTION_GT(min_depth, 0.0);
   URBANMVS_CHECK_OPTION(max_depth > min_depth, max_depth, "must be > min_depth");
+  URBANMVS_CHECK_OPTION_GE(refine_iterations, 0);
+  URBANMVS_CHECK_OPTION_GT(huber_pixels, 0.0);
+  URBANMVS_CHECK_OPTION_GT(pixel_sigma, 0.0);
+  URBANMVS_CHECK_OPTION_GE(centre_sigma, 0.0);
+  URBANMVS_CHECK_OPTION_GE(max_depth_sigma, 0.0);
   return true;
 }
 
@@ -51,6 +56,89 @@ bool Usable(const Frame& frame, const cv::Point2f& p) {
   const int x = static_cast<int>(std::floor(p.x + 0.5f)),
             y = static_cast<int>(std::floor(p.y + 0.5f));
   return !(frame.HasMask() && frame.mask.InBounds(x, y) && frame.mask(x, y) == 0);
+}
+
+enum class Outcome { kKept, kShort, kSmallAngle, kReprojection, kDepth, kUncertain };
+
+struct TrackResult {
+  Outcome outcome = Outcome::kShort;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  int num_kept = 0;                // observations left in the track
+  std::vector<int> seeded_frames;  // indices into sequence.frames
+};
+
+TrackResult EvaluateTrack(const Sequence& sequence, const Track& t,
+                          const KeypointTrackerOptions& options) {
+  TrackResult r;
+  const int min_length = options.min_track_length;
+  if (static_cast<int>(t.frames.size()) < min_length) return r;
+  std::vector<PointObservation> obs;
+  std::vector<int> frames = t.frames;
+  for (size_t k = 0; k < t.frames.size(); ++k) {
+    const Frame& f = sequence.frames[t.frames[k]];
+    obs.push_back({Eigen::Vector2d(t.pixels[k].x, t.pixels[k].y), f.camera, f.T_world_camera});
+  }
+  Eigen::Vector3d X;
+  if (!TriangulatePoint(obs, options.method, &X)) {
+    r.outcome = Outcome::kSmallAngle;
+    return r;
+  }
+  // The robust refinement over the whole track, then without the observations it leaves far off
+  // (a moving car, a corner that drifted along an edge), until every one is within the bound.
+  RefinedPoint refined;
+  const TrackRefinementOptions refinement{options.refine_iterations, options.huber_pixels};
+  for (int pass = 0; pass < 3; ++pass) {
+    refined = RefinePoint(obs, X, refinement);
+    if (!refined.ok) {
+      r.outcome = Outcome::kDepth;  // behind a camera or degenerate
+      return r;
+    }
+    X = refined.point;
+    std::vector<PointObservation> inliers;
+    std::vector<int> inlier_frames;
+    for (size_t k = 0; k < obs.size(); ++k) {
+      if (refined.errors[k] <= options.max_reprojection_error) {
+        inliers.push_back(obs[k]);
+        inlier_frames.push_back(frames[k]);
+      }
+    }
+    if (inliers.size() == obs.size()) break;
+    if (static_cast<int>(inliers.size()) < min_length || pass == 2) {
+      r.outcome = Outcome::kReprojection;
+      return r;
+    }
+    obs.swap(inliers);
+    frames.swap(inlier_frames);
+  }
+  for (const PointObservation& o : obs) {
+    const double z = o.T_world_camera.linear().col(2).dot(X - o.T_world_camera.translation());
+    if (!(z >= options.min_depth && z <= options.max_depth)) {
+      r.outcome = Outcome::kDepth;
+      return r;
+    }
+  }
+  if (TriangulationAngleDeg(obs, X) < options.min_triangulation_angle_deg) {
+    r.outcome = Outcome::kSmallAngle;
+    return r;
+  }
+  const Eigen::Matrix3d covariance =
+      PointCovariance(obs, X, options.pixel_sigma, options.centre_sigma);
+  for (size_t k = 0; k < obs.size(); ++k) {
+    const Pose& T = obs[k].T_world_camera;
+    const double z = T.linear().col(2).dot(X - T.translation());
+    const double sigma = DepthSigma(covariance, T);
+    if (options.max_depth_sigma == 0 || (sigma > 0 && sigma <= options.max_depth_sigma * z)) {
+      r.seeded_frames.push_back(frames[k]);
+    }
+  }
+  if (r.seeded_frames.empty()) {
+    r.outcome = Outcome::kUncertain;
+    return r;
+  }
+  r.outcome = Outcome::kKept;
+  r.point = X;
+  r.num_kept = static_cast<int>(obs.size());
+  return r;
 }
 
 }  // namespace
@@ -121,51 +209,38 @@ WorldKeypoints TrackKeypoints(const Sequence& sequence, const KeypointTrackerOpt
   WorldKeypoints out;
   out.source = "corners tracked in " + sequence.source;
   out.has_tracks = true;
-  double total_length = 0;
+  double total_length = 0, total_seeded = 0;
   for (const Track& t : finished) {
-    if (static_cast<int>(t.frames.size()) < options.min_track_length) {
-      ++s.num_short;
-      continue;
-    }
-    std::vector<PointObservation> obs;
-    for (size_t k = 0; k < t.frames.size(); ++k) {
-      const Frame& f = sequence.frames[t.frames[k]];
-      obs.push_back({Eigen::Vector2d(t.pixels[k].x, t.pixels[k].y), f.camera, f.T_world_camera});
-    }
-    Eigen::Vector3d X;
-    if (!TriangulatePoint(obs, options.method, &X)) {
-      ++s.num_small_angle;
-      continue;
-    }
-    bool depth_ok = true;
-    double worst = 0;
-    for (const PointObservation& o : obs) {
-      const Eigen::Vector3d Xc = o.T_world_camera.inverse() * X;
-      if (!(Xc.z() >= options.min_depth && Xc.z() <= options.max_depth)) {
-        depth_ok = false;
+    const TrackResult r = EvaluateTrack(sequence, t, options);
+    switch (r.outcome) {
+      case Outcome::kShort:
+        ++s.num_short;
+        continue;
+      case Outcome::kSmallAngle:
+        ++s.num_small_angle;
+        continue;
+      case Outcome::kReprojection:
+        ++s.num_reprojection;
+        continue;
+      case Outcome::kDepth:
+        ++s.num_depth;
+        continue;
+      case Outcome::kUncertain:
+        ++s.num_uncertain;
+        continue;
+      case Outcome::kKept:
         break;
-      }
-      worst = std::max(worst, (o.camera.Project(Xc) - o.pixel).norm());
-    }
-    if (!depth_ok) {
-      ++s.num_depth;
-      continue;
-    }
-    if (TriangulationAngleDeg(obs, X) < options.min_triangulation_angle_deg) {
-      ++s.num_small_angle;
-      continue;
-    }
-    if (worst > options.max_reprojection_error) {
-      ++s.num_reprojection;
-      continue;
     }
     const int index = static_cast<int>(out.points.size());
-    out.points.push_back(X);
-    for (int f : t.frames) out.points_by_image[sequence.frames[f].name].push_back(index);
-    total_length += static_cast<double>(t.frames.size());
+    out.points.push_back(r.point);
+    for (int f : r.seeded_frames) out.points_by_image[sequence.frames[f].name].push_back(index);
+    s.num_dropped_observations += t.frames.size() - static_cast<size_t>(r.num_kept);
+    total_length += r.num_kept;
+    total_seeded += static_cast<double>(r.seeded_frames.size());
   }
   s.num_points = out.points.size();
   s.mean_track_length = s.num_points > 0 ? total_length / static_cast<double>(s.num_points) : 0;
+  s.mean_seeded_frames = s.num_points > 0 ? total_seeded / static_cast<double>(s.num_points) : 0;
   if (stats != nullptr) *stats = s;
   return out;
 }

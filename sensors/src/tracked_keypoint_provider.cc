@@ -32,7 +32,8 @@ class TrackedKeypointSeedProvider : public SeedProvider {
     LogInfo(StrCat("tracked_keypoints: ", stats.num_points, " points from ", stats.num_tracks,
                    " tracks (", stats.num_short, " too short, ", stats.num_small_angle,
                    " small angle, ", stats.num_reprojection, " reprojection, ", stats.num_depth,
-                   " depth); mean track ", stats.mean_track_length, " frames"));
+                   " depth, ", stats.num_uncertain, " uncertain depth); mean track ",
+                   stats.mean_track_length, " frames, seeding ", stats.mean_seeded_frames));
     KeypointSeedOptions k;
     k.alignment = KeypointAlignmentMode::kExplicit;  // the tracker works in the sequence's world
     k.projection = options_.projection;

@@ -91,14 +91,23 @@ const sim::SyntheticStreet& TrackerStreet() {
   return street;
 }
 
-TEST(KeypointTracker, TracksOnTheStreetMatchTheExactDepth) {
-  const sim::SyntheticStreet& street = TrackerStreet();
+struct StreetErrors {
   KeypointTrackerStats stats;
-  const WorldKeypoints k = TrackKeypoints(street.sequence, {}, &stats);
-  EXPECT_TRUE(k.has_tracks);
-  EXPECT_EQ(stats.num_points, k.size());
-  std::vector<double> errors;
+  std::vector<double> relative;  // per seeded frame and point, against the exact depth
   int on_textureless_road = 0;
+  double Median() const {
+    std::vector<double> v = relative;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v.empty() ? 1.0 : v[v.size() / 2];
+  }
+};
+
+StreetErrors TrackOnTheStreet(const KeypointTrackerOptions& options) {
+  const sim::SyntheticStreet& street = TrackerStreet();
+  StreetErrors e;
+  const WorldKeypoints k = TrackKeypoints(street.sequence, options, &e.stats);
+  EXPECT_TRUE(k.has_tracks);
+  EXPECT_EQ(e.stats.num_points, k.size());
   for (const Frame& f : street.sequence.frames) {
     const auto it = k.points_by_image.find(f.name);
     if (it == k.points_by_image.end()) continue;
@@ -108,33 +117,50 @@ TEST(KeypointTracker, TracksOnTheStreetMatchTheExactDepth) {
       const int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
       if (x < 0 || y < 0 || x >= f.camera.width || y >= f.camera.height) continue;
       const float gt = street.depth[f.index](x, y);
-      if (gt > 0) errors.push_back(std::abs(X.z() - gt) / gt);
-      on_textureless_road +=
+      if (gt > 0) e.relative.push_back(std::abs(X.z() - gt) / gt);
+      e.on_textureless_road +=
           street.labels[f.index](x, y) == static_cast<uint8_t>(sim::Label::kRoadTextureless);
     }
   }
-  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
-  const double median = errors[errors.size() / 2];
+  const KeypointTrackerStats& s = e.stats;
   std::printf(
       "tracker: %zu points of %zu tracks (%zu short, %zu small angle, %zu reprojection, %zu "
-      "depth), "
-      "mean length %.1f, median depth error %.4f, %d on the plain road\n",
-      stats.num_points, stats.num_tracks, stats.num_short, stats.num_small_angle,
-      stats.num_reprojection, stats.num_depth, stats.mean_track_length, median,
-      on_textureless_road);
-  // Forward motion of 1 m per frame with f = 372 px: few points with a wide triangulation angle,
-  // and errors of a few percent, like a monocular SLAM system's (the KITTI test measures the
-  // real-data error).
-  EXPECT_GT(stats.num_points, 150u);
-  EXPECT_GE(stats.mean_track_length, 3.0);
-  EXPECT_LT(median, 0.04);
+      "depth, %zu uncertain), mean length %.1f, seeding %.1f frames, median depth error %.4f, %d "
+      "on the plain road\n",
+      s.num_points, s.num_tracks, s.num_short, s.num_small_angle, s.num_reprojection, s.num_depth,
+      s.num_uncertain, s.mean_track_length, s.mean_seeded_frames, e.Median(),
+      e.on_textureless_road);
+  return e;
+}
+
+TEST(KeypointTracker, TracksOnTheStreetMatchTheExactDepth) {
+  const StreetErrors e = TrackOnTheStreet({});
+  // Forward motion of 1 m per frame with f = 372 px over 6 frames: few points are certain to 1 %
+  // (max_depth_sigma), and those are within a percent of the exact depth.
+  EXPECT_GT(e.stats.num_points, 100u);
+  EXPECT_GE(e.stats.mean_track_length, 3.0);
+  EXPECT_LT(e.Median(), 0.015);
   // Like SLAM keypoints: (almost) none on the textureless road.
-  EXPECT_LT(on_textureless_road, 0.02 * errors.size());
+  EXPECT_LT(e.on_textureless_road, 0.02 * e.relative.size());
+}
+
+// The depth-uncertainty test is what keeps the error down: without it the points near the focus of
+// expansion (little parallax) come in, more of them and less accurate.
+TEST(KeypointTracker, TheDepthUncertaintyTestKeepsTheAccuratePoints) {
+  KeypointTrackerOptions o;
+  o.max_depth_sigma = 0;
+  const StreetErrors all = TrackOnTheStreet(o);
+  const StreetErrors certain = TrackOnTheStreet({});
+  EXPECT_GT(all.relative.size(), certain.relative.size());
+  EXPECT_LT(certain.Median(), 0.8 * all.Median());
+  EXPECT_GT(certain.stats.num_uncertain, 0u);
+  EXPECT_EQ(all.stats.num_uncertain, 0u);
 }
 
 TEST(KeypointTracker, StricterAngleKeepsFewerPoints) {
   const sim::SyntheticStreet& street = SensorStreet();
   KeypointTrackerOptions o;
+  o.max_depth_sigma = 0;  // the angle alone
   KeypointTrackerStats loose, strict;
   TrackKeypoints(street.sequence, o, &loose);
   o.min_triangulation_angle_deg = 8;
@@ -145,7 +171,10 @@ TEST(KeypointTracker, StricterAngleKeepsFewerPoints) {
 
 TEST(KeypointTracker, ProviderSeedsTheTrackedPoints) {
   const sim::SyntheticStreet& street = SensorStreet();
-  auto provider = MakeTrackedKeypointSeedProvider({});
+  // The shared street's 320 x 96 pixels (f = 186 px) leave few points certain to 1 %: 5 % here.
+  TrackedKeypointSeedOptions o;
+  o.tracker.max_depth_sigma = 0.05;
+  auto provider = MakeTrackedKeypointSeedProvider(o);
   EXPECT_EQ(provider->name(), "tracked_keypoints");
   EXPECT_THROW(provider->Samples(street.sequence, 0), std::logic_error);
   provider->Prepare(street.sequence);
