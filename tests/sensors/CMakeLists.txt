@@ -19,6 +19,6 @@ urbanmvs_add_test(sensors_patch_match_test SOURCES seeded_patch_match_test.cc
 
 # Real KITTI odometry 04 and raw drive 0013 (skipped when absent): keypoints against the LiDAR, seeded runs at
 # half and quarter resolution against unseeded runs and against the seeds alone.
-urbanmvs_add_test(sensors_kitti_test SOURCES kitti_seeds_test.cc
+urbanmvs_add_test(sensors_kitti_test SOURCES kitti_seeds_test.cc kitti_keypoints_test.cc
   DEPS urbanmvs::sensors urbanmvs::studies urbanmvs::eval urbanmvs::io
   TIMEOUT 1800)
