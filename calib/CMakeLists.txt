@@ -3,6 +3,7 @@
 # (KITTI image sizes, dataset detection); yaml-cpp parses the rig, Ceres solves.
 urbanmvs_add_library(calib
   SOURCES
+    src/cost_landscape.cc
     src/frame_images.cc
     src/kitti_rig.cc
     src/kitti_text.cc

@@ -7,8 +7,9 @@
 #include <stdexcept>
 
 #include <ceres/ceres.h>
-#include <ceres/product_manifold.h>
+#include <ceres/manifold.h>
 
+#include "cost_landscape.h"
 #include "frame_images.h"
 #include "photometric_cost.h"
 #include "point_selection.h"
@@ -44,7 +45,13 @@ constexpr double kConvergedTranslation = 0.0005;
 // its own reference pixels and converge geometrically.
 constexpr double kPassRelaxation = 0.5;
 
-using PoseManifold = ceres::ProductManifold<ceres::QuaternionManifold, ceres::EuclideanManifold<3>>;
+// The steps of the cost's samples around an extrinsic, `calib check`'s: a quarter of the errors it
+// is meant to show (1 degree, 10 cm).
+constexpr double kProfileRotationStep = 0.25 * kDegree;
+constexpr double kProfileTranslationStep = 0.025;
+// Solves of the refinement at most until the observable axes settle (measured: they settle after
+// the second on every set of docs/BENCHMARKS.md).
+constexpr int kMaxRounds = 3;
 
 // [qw, qx, qy, qz, tx, ty, tz], the layout of the cost's parameter block.
 void ToParameters(const Pose& pose, double* x) {
@@ -63,13 +70,6 @@ Pose Interpolate(const Pose& a, const Pose& b, double f) {
   out.linear() = Eigen::AngleAxisd(f * r.angle(), r.axis()).toRotationMatrix() * a.linear();
   out.translation() = a.translation() + f * (b.translation() - a.translation());
   return out;
-}
-
-Pose FromParameters(const double* x) {
-  Pose pose = Pose::Identity();
-  pose.linear() = Eigen::Quaterniond(x[0], x[1], x[2], x[3]).normalized().toRotationMatrix();
-  pose.translation() = Eigen::Vector3d(x[4], x[5], x[6]);
-  return pose;
 }
 
 void CheckInputs(const Sequence& seq, const LidarCameraOptions& options) {
@@ -164,6 +164,19 @@ internal::PhotometricPatchCost* MakeCost(const Sequence& seq, const Workspace& w
                                             w.images[j].levels[level], spacing);
 }
 
+// The costs of every (point, frame) pair of `tracks` at `level`, reference pixels where T puts the
+// points.
+using Costs = std::vector<std::unique_ptr<internal::PhotometricPatchCost>>;
+
+Costs MakeCosts(const Sequence& seq, const Workspace& w, const std::vector<PointTrack>& tracks,
+                const Pose& T, int level, double spacing) {
+  Costs out;
+  for (const PointTrack& track : tracks) {
+    for (int j : track.frames) out.emplace_back(MakeCost(seq, w, track, j, T, level, spacing));
+  }
+  return out;
+}
+
 ConsistencyScore Score(const Sequence& seq, const Workspace& w, const Pose& T,
                        const LidarCameraOptions& options) {
   const std::vector<PointTrack> tracks = PickPoints(seq, w, T, options);
@@ -225,6 +238,9 @@ bool LidarCameraOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION_GE(max_iterations, 1);
   URBANMVS_CHECK_OPTION(final_passes >= 1 && final_passes <= 10, final_passes,
                         "must be in [1, 10]");
+  URBANMVS_CHECK_OPTION_GT(min_cost_rise, 0.0);
+  URBANMVS_CHECK_OPTION_GE(outlier_residual, 0.0);
+  URBANMVS_CHECK_OPTION_GE(gnss_neighbor_frames, -1);
   return true;
 }
 
@@ -250,50 +266,19 @@ ExtrinsicProfile ProfileLidarCamera(const Sequence& seq, const Pose& T_camera_li
   }
   const Workspace w = Prepare(seq, options);
   const std::vector<PointTrack> tracks = PickPoints(seq, w, T_camera_lidar, options);
-  std::vector<std::unique_ptr<internal::PhotometricPatchCost>> costs;
-  for (const PointTrack& track : tracks) {
-    for (int j : track.frames) {
-      costs.emplace_back(MakeCost(seq, w, track, j, T_camera_lidar, 0, options.patch_spacing));
-    }
-  }
-  const ceres::HuberLoss loss(options.loss_scale);
-  const auto mean_cost = [&](const Pose& T) {
-    double x[7];
-    ToParameters(T, x);
-    std::vector<double> sums(costs.size(), 0.0);
-    ParallelFor(
-        0, static_cast<int>(costs.size()),
-        [&](int i) {
-          double r[internal::kPatchSize];
-          (*costs[i])(x, r);
-          double sq = 0;
-          for (double v : r) sq += v * v;
-          double rho[3];
-          loss.Evaluate(sq, rho);
-          sums[i] = rho[0];
-        },
-        options.num_threads);
-    double total = 0;
-    for (double v : sums) total += v;
-    return total / std::max<size_t>(1, costs.size());
-  };
+  const Costs costs = MakeCosts(seq, w, tracks, T_camera_lidar, 0, options.patch_spacing);
+  internal::Vector6d h;
+  h << rotation_step, rotation_step, rotation_step, translation_step, translation_step,
+      translation_step;
+  const internal::CostLandscape l = internal::SampleLandscape(
+      costs, T_camera_lidar, h, options.loss_scale, 2, false, options.num_threads);
   ExtrinsicProfile profile;
   profile.num_points = static_cast<int>(tracks.size());
   profile.num_residuals = static_cast<int>(costs.size());
   for (int a = 0; a < 6; ++a) {
     AxisProfile& axis = profile.axes[a];
-    axis.step = a < 3 ? rotation_step : translation_step;
-    for (int k = 0; k < 5; ++k) {
-      const double offset = (k - 2) * axis.step;
-      Pose T = T_camera_lidar;
-      if (a < 3) {
-        T.linear() = Eigen::AngleAxisd(offset, Eigen::Vector3d::Unit(a)).toRotationMatrix() *
-                     T_camera_lidar.linear();
-      } else {
-        T.translation() += offset * Eigen::Vector3d::Unit(a - 3);
-      }
-      axis.cost[k] = mean_cost(T);
-    }
+    axis.step = h(a);
+    std::copy(l.profile[a], l.profile[a] + 5, axis.cost);
     // Least-squares parabola c0 + c1 k + c2 k^2 over k = -2..2 (closed form for these abscissae).
     double s0 = 0, s1 = 0, s2 = 0;
     int lowest = 0;
@@ -318,44 +303,97 @@ ExtrinsicProfile ProfileLidarCamera(const Sequence& seq, const Pose& T_camera_li
   return profile;
 }
 
-RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
-                                   const LidarCameraOptions& options) {
-  const Timer timer;
-  const Workspace w = Prepare(seq, options);
-  const int threads = options.num_threads > 0 ? options.num_threads : DefaultNumThreads();
-  RefinementResult result;
-  result.initial_T_camera_lidar = initial;
-  result.num_scans = static_cast<int>(w.scans.size());
-  result.before = Score(seq, w, initial, options);
+LidarCameraOptions ForGnssPoses(const LidarCameraOptions& options, const Sequence& seq) {
+  LidarCameraOptions out = options;
+  if (options.stereo && seq.HasRight() && options.gnss_neighbor_frames >= 0) {
+    out.neighbor_frames = options.gnss_neighbor_frames;
+  }
+  return out;
+}
 
-  double x[7];
-  ToParameters(initial, x);
+namespace {
+
+// The steps at which the refinement samples the cost around an extrinsic: those of `calib check`.
+internal::Vector6d LandscapeSteps() {
+  internal::Vector6d h;
+  h << kProfileRotationStep, kProfileRotationStep, kProfileRotationStep, kProfileTranslationStep,
+      kProfileTranslationStep, kProfileTranslationStep;
+  return h;
+}
+
+// The cost around T with the points picked there (finest scale, the off-diagonal curvatures too).
+internal::CostLandscape LandscapeAt(const Sequence& seq, const Workspace& w, const Pose& T,
+                                    const LidarCameraOptions& options) {
+  const Costs costs =
+      MakeCosts(seq, w, PickPoints(seq, w, T, options), T, 0, options.patch_spacing);
+  return internal::SampleLandscape(costs, T, LandscapeSteps(), options.loss_scale, 1, true,
+                                   options.num_threads);
+}
+
+struct Solution {
+  Pose T = Pose::Identity();
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+  bool covariance_valid = false;
+  int num_points = 0;
+  int num_residuals = 0;
+  int num_outliers = 0;
+  int iterations = 0;
+};
+
+// Coarse to fine from `initial` with the axes `fixed[a]` held at their starting value: the coarse
+// scales once each, then the finest up to final_passes times, each pass re-picking the points at
+// the previous pass's estimate (and dropping its outliers), until a pass hardly moves it.
+Solution Solve(const Sequence& seq, const Workspace& w, const Pose& initial,
+               const std::vector<bool>& fixed, const LidarCameraOptions& options) {
+  const int threads = options.num_threads > 0 ? options.num_threads : DefaultNumThreads();
+  Solution out;
+  out.T = initial;
+  std::vector<int> fixed_axes;
+  for (int a = 0; a < 6; ++a) {
+    if (fixed[a]) fixed_axes.push_back(a);
+  }
   ceres::HuberLoss loss(options.loss_scale);
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   std::unique_ptr<ceres::Problem> problem;
-  // The coarse scales once each, then the finest up to final_passes times, each pass re-picking
-  // the points at the previous pass's estimate, until a pass hardly moves it.
+  double x[6];
   std::vector<int> schedule;
   for (int level = options.num_scales - 1; level > 0; --level) schedule.push_back(level);
   for (int pass = 0; pass < options.final_passes; ++pass) schedule.push_back(0);
   for (size_t stage = 0; stage < schedule.size(); ++stage) {
     const int level = schedule[stage];
-    const Pose start = FromParameters(x);
+    const Pose start = out.T;
     // Points, their reference pixels and their visibility follow the current estimate.
     const std::vector<PointTrack> tracks = PickPoints(seq, w, start, options);
-    problem = std::make_unique<ceres::Problem>(problem_options);
-    problem->AddParameterBlock(x, 7, new PoseManifold);
-    int residuals = 0;
     const double spacing = options.patch_spacing * std::ldexp(1.0, level);
-    for (const PointTrack& track : tracks) {
-      for (int j : track.frames) {
-        auto* cost =
-            new ceres::AutoDiffCostFunction<internal::PhotometricPatchCost, internal::kPatchSize,
-                                            7>(MakeCost(seq, w, track, j, start, level, spacing));
-        problem->AddResidualBlock(cost, &loss, x);
-        ++residuals;
+    Costs costs = MakeCosts(seq, w, tracks, start, level, spacing);
+    std::vector<bool> keep(costs.size(), true);
+    int outliers = 0;
+    if (level == 0 && options.outlier_residual > 0) {
+      const internal::CostLandscape l = internal::SampleLandscape(
+          costs, start, LandscapeSteps(), options.loss_scale, 1, false, options.num_threads);
+      const double limit = options.outlier_residual * options.outlier_residual;
+      for (size_t i = 0; i < keep.size(); ++i) {
+        keep[i] = l.min_squared_norm[i] <= limit;
+        outliers += keep[i] ? 0 : 1;
       }
+    }
+    std::fill(x, x + 6, 0.0);
+    problem = std::make_unique<ceres::Problem>(problem_options);
+    problem->AddParameterBlock(x, 6);
+    if (static_cast<int>(fixed_axes.size()) == 6) {
+      problem->SetParameterBlockConstant(x);
+    } else if (!fixed_axes.empty()) {
+      problem->SetManifold(x, new ceres::SubsetManifold(6, fixed_axes));
+    }
+    int residuals = 0;
+    for (size_t i = 0; i < costs.size(); ++i) {
+      if (!keep[i]) continue;
+      auto* cost =
+          new ceres::AutoDiffCostFunction<internal::ExtrinsicChangeCost, internal::kPatchSize, 6>(
+              new internal::ExtrinsicChangeCost(std::move(costs[i]), start));
+      problem->AddResidualBlock(cost, &loss, x);
+      ++residuals;
     }
     ceres::Solver::Options solver;
     solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
@@ -365,53 +403,114 @@ RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
     solver.parameter_tolerance = 1e-10;
     solver.logging_type = ceres::SILENT;
     ceres::Solver::Summary summary;
-    ceres::Solve(solver, problem.get(), &summary);
-    result.iterations += static_cast<int>(summary.iterations.size());
-    result.num_points = static_cast<int>(tracks.size());
-    result.num_residuals = residuals;
-    const Pose solved = FromParameters(x);
-    const Eigen::Matrix<double, 6, 1> step = ExtrinsicDifference(solved, start);
+    if (static_cast<int>(fixed_axes.size()) < 6) ceres::Solve(solver, problem.get(), &summary);
+    out.iterations += static_cast<int>(summary.iterations.size());
+    out.num_points = static_cast<int>(tracks.size());
+    out.num_residuals = residuals;
+    out.num_outliers = outliers;
+    const internal::Vector6d change = Eigen::Map<const internal::Vector6d>(x);
+    const Pose solved = internal::OffsetExtrinsic(start, change);
+    out.T = solved;
     LogDebug(StrCat("calib: level ", level, ": ", tracks.size(), " points, ", residuals,
-                    " residuals, cost ", summary.initial_cost, " -> ", summary.final_cost, " in ",
-                    summary.iterations.size(), " iterations; moved ",
-                    step.head<3>().norm() / kDegree, " deg, ", step.tail<3>().norm() * 100, " cm"));
+                    " residuals (", outliers, " outliers dropped), cost ", summary.initial_cost,
+                    " -> ", summary.final_cost, " in ", summary.iterations.size(),
+                    " iterations; moved ", change.head<3>().norm() / kDegree, " deg, ",
+                    change.tail<3>().norm() * 100, " cm"));
     if (level > 0) continue;
-    if (step.head<3>().norm() < kConvergedRotation &&
-        step.tail<3>().norm() < kConvergedTranslation) {
+    if (change.head<3>().norm() < kConvergedRotation &&
+        change.tail<3>().norm() < kConvergedTranslation) {
       break;
     }
     // A pass that followed another one moves only part of the way to its solution when more
     // passes follow (see kPassRelaxation); the last pass keeps its solution, which the covariance
     // below describes.
     if (stage > 0 && schedule[stage - 1] == 0 && stage + 1 < schedule.size()) {
-      ToParameters(Interpolate(start, solved, kPassRelaxation), x);
+      out.T = Interpolate(start, solved, kPassRelaxation);
     }
   }
-  result.T_camera_lidar = FromParameters(x);
-  const Eigen::Matrix<double, 6, 1> change =
-      ExtrinsicDifference(result.T_camera_lidar, result.initial_T_camera_lidar);
-  result.rotation_change = change.head<3>();
-  result.translation_change = change.tail<3>();
-
-  // Uncertainty at the finest level, in the manifold's tangent space: the quaternion's tangent is
-  // half the rotation vector (q = [cos |d|, sin |d| d / |d|] * q0), hence the factor 2.
+  // Uncertainty at the finest level: the parameters are the change itself (rotation vector on the
+  // camera side, translation), so the ambient covariance is in the reported units; held axes get
+  // zeros.
+  if (static_cast<int>(fixed_axes.size()) == 6) return out;
   ceres::Covariance::Options covariance_options;
   covariance_options.algorithm_type = ceres::DENSE_SVD;
   covariance_options.num_threads = threads;
   ceres::Covariance covariance(covariance_options);
   std::vector<std::pair<const double*, const double*>> blocks = {{x, x}};
   if (covariance.Compute(blocks, problem.get())) {
-    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> tangent;
-    covariance.GetCovarianceMatrixInTangentSpace({x}, tangent.data());
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> ambient;
+    covariance.GetCovarianceBlock(x, x, ambient.data());
     double cost = 0;
     problem->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
-    const double variance = 2 * cost / std::max(1, result.num_residuals - 6);
-    Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Identity();
-    J.topLeftCorner<3, 3>() *= 2;
-    result.covariance = variance * J * tangent * J.transpose();
-    result.sigma = result.covariance.diagonal().cwiseMax(0).cwiseSqrt();
-    result.covariance_valid = true;
+    const int free_axes = 6 - static_cast<int>(fixed_axes.size());
+    const double variance = 2 * cost / std::max(1, out.num_residuals - free_axes);
+    out.covariance = variance * ambient;
+    out.covariance_valid = true;
   }
+  return out;
+}
+
+}  // namespace
+
+RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
+                                   const LidarCameraOptions& options) {
+  const Timer timer;
+  const Workspace w = Prepare(seq, options);
+  RefinementResult result;
+  result.initial_T_camera_lidar = initial;
+  result.num_scans = static_cast<int>(w.scans.size());
+  result.before = Score(seq, w, initial, options);
+
+  // Which axes move: every one at first (a start a degree off lies outside the basin of the
+  // finest scale, where the cost's curvature says nothing), then those the cost pins down at the
+  // solution, until the set settles.
+  internal::Vector6d joint_rise;
+  std::vector<bool> fixed(6, false);
+  Solution solution;
+  internal::CostLandscape landscape;
+  std::vector<bool> seen;
+  for (int round = 1;; ++round) {
+    solution = Solve(seq, w, initial, fixed, options);
+    result.rounds = round;
+    landscape = LandscapeAt(seq, w, solution.T, options);
+    seen = internal::ObservableAxes(landscape, options.min_cost_rise, &joint_rise);
+    const internal::Vector6d alone = internal::AxisRise(landscape);
+    LogDebug(StrCat("calib: solve ", round, ": cost rise per axis alone ", alone(0), " ", alone(1),
+                    " ", alone(2), " ", alone(3), " ", alone(4), " ", alone(5), ", jointly ",
+                    joint_rise(0), " ", joint_rise(1), " ", joint_rise(2), " ", joint_rise(3), " ",
+                    joint_rise(4), " ", joint_rise(5)));
+    if (!options.fix_unobservable) break;
+    std::vector<bool> next(6);
+    for (int a = 0; a < 6; ++a) next[a] = !seen[a];
+    if (next == fixed) break;
+    // The last round holds every axis that either set held, and its solution is final.
+    if (round + 1 == kMaxRounds) {
+      for (int a = 0; a < 6; ++a) fixed[a] = fixed[a] || next[a];
+      solution = Solve(seq, w, initial, fixed, options);
+      result.rounds = round + 1;
+      landscape = LandscapeAt(seq, w, solution.T, options);
+      internal::ObservableAxes(landscape, options.min_cost_rise, &joint_rise);
+      break;
+    }
+    fixed = next;
+  }
+  result.T_camera_lidar = solution.T;
+  const Eigen::Matrix<double, 6, 1> change =
+      ExtrinsicDifference(result.T_camera_lidar, result.initial_T_camera_lidar);
+  result.rotation_change = change.head<3>();
+  result.translation_change = change.tail<3>();
+  result.covariance = solution.covariance;
+  result.sigma = result.covariance.diagonal().cwiseMax(0).cwiseSqrt();
+  result.covariance_valid = solution.covariance_valid;
+  for (int a = 0; a < 6; ++a) {
+    result.observable[a] = options.fix_unobservable ? !fixed[a] : seen[a];
+    result.joint_rise(a) = result.observable[a] ? joint_rise(a) : 0.0;
+  }
+  result.axis_rise = internal::AxisRise(landscape);
+  result.num_points = solution.num_points;
+  result.num_residuals = solution.num_residuals;
+  result.num_outliers = solution.num_outliers;
+  result.iterations = solution.iterations;
   result.after = Score(seq, w, result.T_camera_lidar, options);
   result.seconds = timer.Seconds();
   return result;

@@ -17,6 +17,8 @@
 // physics of the problem (such a move cannot be seen).
 #pragma once
 
+#include <memory>
+
 #include <ceres/rotation.h>
 
 #include "frame_images.h"
@@ -119,6 +121,36 @@ class PhotometricPatchCost {
   const ImageLevel& other_;
   Eigen::Vector3d rays_[kPatchSize];
   double ref_samples_[kPatchSize];
+};
+
+// The residual of a PhotometricPatchCost as a function of a change of the extrinsic from `start`:
+// [rotation vector (radians, camera side), translation (metres)], camera axes, so that single axes
+// can be held fixed (ceres::SubsetManifold) where the drive does not show them.
+class ExtrinsicChangeCost {
+ public:
+  ExtrinsicChangeCost(std::unique_ptr<PhotometricPatchCost> cost, const Pose& start)
+      : cost_(std::move(cost)), t0_(start.translation()) {
+    const Eigen::Quaterniond q(start.linear());
+    q0_[0] = q.w();
+    q0_[1] = q.x();
+    q0_[2] = q.y();
+    q0_[3] = q.z();
+  }
+
+  template <typename T>
+  bool operator()(const T* change, T* residual) const {
+    T dq[4], pose[7];
+    ceres::AngleAxisToQuaternion(change, dq);
+    const T q0[4] = {T(q0_[0]), T(q0_[1]), T(q0_[2]), T(q0_[3])};
+    ceres::QuaternionProduct(dq, q0, pose);
+    for (int i = 0; i < 3; ++i) pose[4 + i] = T(t0_(i)) + change[3 + i];
+    return (*cost_)(pose, residual);
+  }
+
+ private:
+  std::unique_ptr<PhotometricPatchCost> cost_;
+  double q0_[4];
+  Eigen::Vector3d t0_;
 };
 
 }  // namespace urbanmvs::calib::internal

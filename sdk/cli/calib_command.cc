@@ -39,6 +39,8 @@ constexpr double kProfileRotationStep = 0.25 * kDegree;
 constexpr double kProfileTranslationStep = 0.025;
 const char* const kAxisNames[6] = {"rot x (right)", "rot y (down)", "rot z (fwd)",
                                    "trans x",       "trans y",      "trans z"};
+const char* const kRefineAxisNames[6] = {"rot x (right)",   "rot y (down)",   "rot z (forward)",
+                                         "trans x (right)", "trans y (down)", "trans z (forward)"};
 // `check` exits with this when the score is above --max-score (1 and 2 are errors and usage).
 constexpr int kCheckFailed = 3;
 
@@ -54,8 +56,12 @@ const char kUsage[] =
     "\n"
     "  refine-lidar   refines T_camera_lidar with Ceres from the dataset's calibration; prints "
     "the\n"
-    "                 correction per axis, its standard deviation and the score before and after,\n"
-    "                 and writes the sensor rig with the refined LiDAR pose (--out).\n"
+    "                 correction per axis, its standard deviation, whether the drive shows the\n"
+    "                 axis (the cost's rise 0.5 deg / 5 cm along it, alone and with the other\n"
+    "                 axes free; an axis it does not show is held at its value) and the score\n"
+    "                 before and after, and writes the sensor rig with the refined LiDAR pose\n"
+    "                 (--out). With GPS/IMU poses (KITTI raw) and a right camera it compares\n"
+    "                 the scans with their stereo partners alone (calib.gnss_neighbor_frames).\n"
     "  check          prints the score of the dataset's extrinsic: 1 - the mean correlation of "
     "the\n"
     "                 images at the LiDAR points (0 = perfect); exits with 3 if it is above\n"
@@ -78,7 +84,8 @@ struct Input {
   Sequence seq;
   calib::Rig rig;
   calib::LidarCameraOptions options;
-  std::string camera;  // the rig's name of the frames' camera, "cam2"
+  std::string camera;       // the rig's name of the frames' camera, "cam2"
+  bool gnss_poses = false;  // the poses come from GPS/IMU (a KITTI raw drive's OXTS records)
 };
 
 // "rx,ry,rz,tx,ty,tz": degrees and centimetres, camera axes.
@@ -117,6 +124,7 @@ Input Load(const Args& args) {
   if (!in.options.Check(&error)) FailOptions(config, "calib", error);
   io::DatasetOptions dataset;
   dataset.format = io::DetectDatasetFormat(path);
+  in.gnss_poses = dataset.format == io::DatasetFormat::kKittiRaw;
   const auto [first, last] = args.GetRange("frames", {0, -1});
   dataset.first_frame = first;
   dataset.last_frame = last;
@@ -180,22 +188,46 @@ void PrintProfile(const calib::ExtrinsicProfile& p) {
 
 int RefineLidar(const Args& args) {
   const Input in = Load(args);
+  calib::LidarCameraOptions options = in.options;
+  if (in.gnss_poses) {
+    options = calib::ForGnssPoses(in.options, in.seq);
+    if (options.neighbor_frames != in.options.neighbor_frames) {
+      std::printf(
+          "poses from GPS/IMU and a right camera: the scans are compared with %d neighbouring "
+          "frames and their stereo partners (calib.gnss_neighbor_frames)\n",
+          options.neighbor_frames);
+    }
+  }
+  if (options.stereo && !in.seq.HasRight()) {
+    std::printf(
+        "no right camera: the scans are compared with the neighbouring frames alone (their "
+        "poses' errors enter)\n");
+  }
   std::printf("refining T_camera_lidar (Ceres; coarse to fine over %d scales)\n",
-              in.options.num_scales);
+              options.num_scales);
   std::fflush(stdout);
   const calib::RefinementResult r =
-      calib::RefineLidarCamera(in.seq, in.seq.T_camera_lidar, in.options);
-  std::printf("%d scans, %d points, %d residuals, %d iterations, %.1f s\n", r.num_scans,
-              r.num_points, r.num_residuals, r.iterations, r.seconds);
-  std::printf("\n%-12s %12s %12s %12s\n", "axis", "change", "sigma", "unit");
-  const char* axes[3] = {"x (right)", "y (down)", "z (forward)"};
-  for (int a = 0; a < 3; ++a) {
-    std::printf("rot %-8s %12.4f %12.4f %12s\n", axes[a], r.rotation_change(a) / kDegree,
-                r.sigma(a) / kDegree, "deg");
-  }
-  for (int a = 0; a < 3; ++a) {
-    std::printf("trans %-6s %12.2f %12.2f %12s\n", axes[a], r.translation_change(a) * 100,
-                r.sigma(3 + a) * 100, "cm");
+      calib::RefineLidarCamera(in.seq, in.seq.T_camera_lidar, options);
+  std::printf(
+      "%d scans, %d points, %d residuals (%d outliers dropped), %d iterations, %d solves, "
+      "%.1f s\n",
+      r.num_scans, r.num_points, r.num_residuals, r.num_outliers, r.iterations, r.rounds,
+      r.seconds);
+  // The cost's rise two steps (0.25 deg / 2.5 cm) along each axis at the solution: alone, and
+  // with the other observable axes re-adjusted (what decides observability).
+  std::printf("\n%-18s %10s %8s %5s  %-16s %7s %7s\n", "axis", "change", "sigma", "unit",
+              "observable", "rise", "joint");
+  for (int a = 0; a < 6; ++a) {
+    const bool rotation = a < 3;
+    const double change =
+        rotation ? r.rotation_change(a) / kDegree : r.translation_change(a - 3) * 100;
+    const double sigma = r.sigma(a) / (rotation ? kDegree : 0.01);
+    const char* held = options.fix_unobservable ? "no (held)" : "no";
+    char joint[16] = "-";
+    if (r.observable[a]) std::snprintf(joint, sizeof(joint), "%6.1f%%", 100 * r.joint_rise(a));
+    std::printf("%-18s %10.*f %8.*f %5s  %-16s %6.1f%% %7s\n", kRefineAxisNames[a],
+                rotation ? 4 : 2, change, rotation ? 4 : 2, sigma, rotation ? "deg" : "cm",
+                r.observable[a] ? "yes" : held, 100 * r.axis_rise(a), joint);
   }
   if (!r.covariance_valid) std::printf("(covariance not available: rank deficient)\n");
   std::printf("\n");

@@ -127,6 +127,27 @@ struct LidarCameraOptions {
   int final_passes = 4;
   int num_threads = 0;  // <= 0: DefaultNumThreads()
 
+  // ---- What the drive shows -------------------------------------------------------------------
+  // An axis is observable where the cost, sampled as `calib check` samples it (steps of 0.25 deg /
+  // 2.5 cm, points fixed), rises by at least min_cost_rise of itself two steps along the axis once
+  // the other observable axes re-adjust (the curvature matrix's 1 / (H^-1)_aa, so an axis the
+  // drive trades against another one, yaw against a sideways shift on a straight road, does not
+  // count as seen twice), > 0. With fix_unobservable the refinement holds the other axes at their
+  // starting value (ceres::SubsetManifold) and reports them as not observable; the set is decided
+  // at the start and again at each solution until it settles.
+  double min_cost_rise = 0.004;
+  bool fix_unobservable = true;
+  // Grey levels: a (point, frame) pair whose residual norm stays above this at every sample of
+  // the cost around a finest pass's start (there and one step either way along each axis) is
+  // dropped from that pass: no extrinsic nearby explains it (a moving object, an occlusion the scan
+  // misjudged), and the Huber loss alone still lets many of them pull; 0 keeps every pair.
+  double outlier_residual = 60.0;
+  // neighbor_frames for poses from GPS/IMU (KITTI raw's OXTS records; see ForGnssPoses) where the
+  // stereo partners are loaded: such poses err by centimetres and tenths of a degree between
+  // frames, which enter the comparisons with neighbouring frames but not those with the stereo
+  // partner, taken at the same instant; -1 keeps neighbor_frames.
+  int gnss_neighbor_frames = 0;
+
   bool Check(std::string* error) const;
 };
 
@@ -157,7 +178,15 @@ void VisitFields(LidarCameraOptions& o, V& v) {
   v("max_iterations", o.max_iterations);
   v("final_passes", o.final_passes);
   v("num_threads", o.num_threads);
+  v("min_cost_rise", o.min_cost_rise);
+  v("fix_unobservable", o.fix_unobservable);
+  v("outlier_residual", o.outlier_residual);
+  v("gnss_neighbor_frames", o.gnss_neighbor_frames);
 }
+
+// `options` for a sequence whose poses come from GPS/IMU: neighbor_frames becomes
+// gnss_neighbor_frames (unless -1) when the sequence has stereo partners and options.stereo.
+LidarCameraOptions ForGnssPoses(const LidarCameraOptions& options, const Sequence& seq);
 
 // How well the images agree at the projections of the LiDAR points, for one extrinsic: the points
 // are picked (gradient, occlusion) for that extrinsic at the finest level, as the refinement does.
@@ -185,8 +214,19 @@ struct RefinementResult {
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> sigma = Eigen::Matrix<double, 6, 1>::Zero();  // sqrt(diagonal)
   bool covariance_valid = false;  // false if ceres::Covariance found the problem rank deficient
-  ConsistencyScore before;        // at initial_T_camera_lidar
-  ConsistencyScore after;         // at T_camera_lidar
+  // Per axis (rotation x, y, z, translation x, y, z): whether the drive pins it down at the
+  // solution (LidarCameraOptions::min_cost_rise); with fix_unobservable an axis that is not stays
+  // at its starting value. The rise of the cost two steps (0.25 deg / 2.5 cm each) along the axis
+  // relative to the cost, that axis alone and with the other observable axes re-adjusted (0 where
+  // not observable): the curvature of the problem itself, where `sigma` is the local
+  // linearisation at the optimum.
+  bool observable[6] = {true, true, true, true, true, true};
+  Eigen::Matrix<double, 6, 1> axis_rise = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> joint_rise = Eigen::Matrix<double, 6, 1>::Zero();
+  int num_outliers = 0;     // pairs dropped from the last finest pass (outlier_residual)
+  int rounds = 0;           // solves until the observable axes settled
+  ConsistencyScore before;  // at initial_T_camera_lidar
+  ConsistencyScore after;   // at T_camera_lidar
   int num_scans = 0;
   int num_points = 0;     // points of the finest level's problem
   int num_residuals = 0;  // (point, frame) pairs of the finest level's problem
