@@ -4,8 +4,8 @@ target_link_libraries(urbanmvs_sensors_test_street PUBLIC urbanmvs::sim urbanmvs
 target_include_directories(urbanmvs_sensors_test_street PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 urbanmvs_add_test(sensors_test
-  SOURCES densify_test.cc keypoint_io_test.cc keypoint_provider_test.cc keypoint_tracker_test.cc
-          track_refinement_test.cc
+  SOURCES densify_test.cc edge_aware_fill_test.cc keypoint_io_test.cc keypoint_provider_test.cc
+          keypoint_tracker_test.cc track_refinement_test.cc
           lidar_provider_test.cc registry_test.cc seed_only_test.cc seed_quality_test.cc stereo_test.cc
           triangle_planes_test.cc
   DEPS urbanmvs::sensors urbanmvs::sim urbanmvs::io urbanmvs_sensors_test_street
