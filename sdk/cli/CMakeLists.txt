@@ -37,6 +37,12 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/calib/CMakeLists.txt)
   target_compile_definitions(urbanmvs PRIVATE URBANMVS_CLI_WITH_CALIB=1)
   target_link_libraries(urbanmvs PRIVATE urbanmvs_calib)
 endif()
+# `view` (the web viewer, cpp-httplib) only in urbanmvs, when sdk/viewer was built.
+if(TARGET urbanmvs_viewer)
+  target_sources(urbanmvs PRIVATE view_command.cc)
+  target_compile_definitions(urbanmvs PRIVATE URBANMVS_CLI_WITH_VIEW=1)
+  target_link_libraries(urbanmvs PRIVATE urbanmvs::viewer)
+endif()
 install(TARGETS urbanmvs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # urbanmvs-gpu: the same commands without PCL (whose VTK closure is ~90 MB), small enough to copy to GPU

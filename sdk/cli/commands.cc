@@ -16,6 +16,9 @@ int RunExport(int argc, char** argv);
 #ifdef URBANMVS_CLI_WITH_CALIB
 int RunCalib(int argc, char** argv);
 #endif
+#ifdef URBANMVS_CLI_WITH_VIEW
+int RunView(int argc, char** argv);
+#endif
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
@@ -39,6 +42,10 @@ const std::vector<Command>& Commands() {
 #endif
       {"seed-study", "RMSE vs number of seeds per provider, scored on held-out LiDAR (CSV + plot)",
        RunSeedStudy},
+#ifdef URBANMVS_CLI_WITH_VIEW
+      {"view", "a local web page of a map folder: tiles, trajectory, previews, seed study",
+       RunView},
+#endif
   };
   return commands;
 }
