@@ -14,8 +14,8 @@
 namespace urbanmvs::sensors {
 
 bool EdgeAwareFillOptions::Check(std::string* error) const {
-  if (!(lambda >= 0 && std::isfinite(lambda))) {
-    if (error) *error = StrCat("lambda: must be finite and >= 0 (is ", lambda, ")");
+  if (!(reach_deg >= 0 && reach_deg <= 90)) {
+    if (error) *error = StrCat("reach_deg: must be in [0, 90] (is ", reach_deg, ")");
     return false;
   }
   if (!(sigma_color > 0 && std::isfinite(sigma_color))) {
@@ -42,7 +42,8 @@ ImageF EdgeAwareFill(const SeedMap& planes, const SparseDepth& samples, const Im
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       if (planes.valid(x, y) != 0 && planes.depth(x, y) > 0.f) out(x, y) = planes.depth(x, y);
-  if (!(options.lambda > 0) || image.empty()) return out;
+  const double reach_px = options.reach_deg * M_PI / 180.0 * camera.fx;
+  if (!(reach_px > 0) || image.empty()) return out;
   cv::Mat guide(h, w, CV_8UC1);
   // Channel 0: inverse depth times weight; channel 1: the weight (1 at a known depth).
   cv::Mat known(h, w, CV_32FC2, cv::Scalar(0, 0));
@@ -66,7 +67,8 @@ ImageF EdgeAwareFill(const SeedMap& planes, const SparseDepth& samples, const Im
     }
   }
   cv::Mat spread;
-  cv::ximgproc::fastGlobalSmootherFilter(guide, known, spread, options.lambda, options.sigma_color);
+  cv::ximgproc::fastGlobalSmootherFilter(guide, known, spread, reach_px * reach_px,
+                                         options.sigma_color);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       if (planes.valid(x, y) != 0 && planes.depth(x, y) > 0.f) continue;

@@ -25,4 +25,4 @@ urbanmvs_add_benchmark(seed_fallback_benchmark SOURCES seed_fallback_benchmark.c
   DEPS urbanmvs::sensors urbanmvs::studies urbanmvs::mvs urbanmvs::refine urbanmvs::io urbanmvs::eval urbanmvs::gpu
     urbanmvs_cli_args)
 urbanmvs_add_benchmark(seed_fill_benchmark SOURCES seed_fill_benchmark.cc
-  DEPS urbanmvs::sensors urbanmvs::io urbanmvs::eval urbanmvs_cli_args)
+  DEPS urbanmvs::sensors urbanmvs::studies urbanmvs::io urbanmvs::eval urbanmvs_cli_args)

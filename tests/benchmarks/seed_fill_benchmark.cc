@@ -3,7 +3,8 @@
 // edges, at a grid of settings. LiDAR seeds as in the seed study (the same split of every scan into
 // seeds and held-out points, scored on the held-out points). Prints a table and writes JSON.
 //
-//   seed_fill_benchmark DATASET [--config FILE] [--frames A:B] [--seed-fraction F] [--json OUT]
+//   seed_fill_benchmark DATASET [--config FILE] [--frames A:B] [--downscale N] [--seed-fraction F]
+//                       [--reaches DEG,..] [--sigmas S,..] [--json OUT]
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -22,6 +23,7 @@
 #include "urbanmvs/io/dataset.h"
 #include "urbanmvs/sensors/edge_aware_fill.h"
 #include "urbanmvs/sensors/seed_provider.h"
+#include "urbanmvs/studies/seed_study.h"
 
 using namespace urbanmvs;
 
@@ -37,11 +39,13 @@ struct Variant {
 };
 
 int Run(int argc, char** argv) {
-  cli::Args args(argc, argv, {"config", "frames", "seed-fraction", "json", "lambdas", "sigmas"},
+  cli::Args args(argc, argv,
+                 {"config", "frames", "downscale", "seed-fraction", "json", "reaches", "sigmas"},
                  {"quiet"});
   if (args.Help() || args.Positional().size() != 1) {
-    std::cout << "usage: seed_fill_benchmark DATASET [--config FILE] [--frames A:B]\n"
-                 "  [--seed-fraction F] [--lambdas a,b,..] [--sigmas a,b,..] [--json OUT]\n";
+    std::cout
+        << "usage: seed_fill_benchmark DATASET [--config FILE] [--frames A:B] [--downscale N]\n"
+           "  [--seed-fraction F] [--reaches a,b,..] [--sigmas a,b,..] [--json OUT]\n";
     return args.Help() ? 0 : 2;
   }
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
@@ -55,7 +59,9 @@ int Run(int argc, char** argv) {
   dataset.last_frame = range.second;
   dataset.load_scans = true;
   const double fraction = args.GetDouble("seed-fraction", 0.05);
-  const Sequence seq = io::ReadDataset(path, dataset);
+  Sequence seq = io::ReadDataset(path, dataset);
+  const int downscale = args.GetInt("downscale", 1);
+  if (downscale > 1) seq = studies::DownsampleSequence(seq, downscale);
 
   std::vector<Variant> variants(2);
   variants[0].name = "seeds alone (linear)";
@@ -68,13 +74,13 @@ int Run(int argc, char** argv) {
     for (std::string v; std::getline(text, v, ',');) values.push_back(std::stod(v));
     return values;
   };
-  variants[1].fill.lambda = 0;
-  for (double lambda : list("lambdas", {30, 100, 300})) {
+  variants[1].fill.reach_deg = 0;
+  for (double reach : list("reaches", {0.4, 0.8, 1.6})) {
     for (double sigma : list("sigmas", {4, 6, 8})) {
       Variant v;
-      v.fill.lambda = lambda;
+      v.fill.reach_deg = reach;
       v.fill.sigma_color = sigma;
-      v.name = StrCat("edge-aware lambda ", lambda, " sigma ", sigma);
+      v.name = StrCat("edge-aware reach ", reach, " sigma ", sigma);
       variants.push_back(v);
     }
   }

@@ -19,7 +19,7 @@ PinholeCamera Camera() {
   PinholeCamera c;
   c.width = kW;
   c.height = kH;
-  c.fx = c.fy = 100;
+  c.fx = c.fy = 720;  // KITTI's focal length: the default reach is 10 pixels
   c.cx = kW / 2.0 - 0.5;
   c.cy = kH / 2.0 - 0.5;
   return c;
@@ -73,10 +73,10 @@ TEST(EdgeAwareFill, KeepsEachSideOfADepthJumpWhereTheInterpolationMixesThem) {
       if (s.planes.valid(x, y) != 0) ASSERT_EQ(fill(x, y), s.planes.depth(x, y));
 }
 
-TEST(EdgeAwareFill, WithoutLambdaOrImageIsThePlanesAndTheInterpolation) {
+TEST(EdgeAwareFill, WithoutReachOrImageIsThePlanesAndTheInterpolation) {
   const Scene s = MakeScene();
   EdgeAwareFillOptions off;
-  off.lambda = 0;
+  off.reach_deg = 0;
   const ImageF a = EdgeAwareFill(s.planes, s.samples, s.image, s.camera, s.linear, off);
   const ImageF b = EdgeAwareFill(s.planes, s.samples, ImageU8(), s.camera, s.linear);
   for (int y = 0; y < kH; ++y) {
@@ -90,12 +90,12 @@ TEST(EdgeAwareFill, WithoutLambdaOrImageIsThePlanesAndTheInterpolation) {
 
 TEST(EdgeAwareFill, RejectsBadOptionsAndSizes) {
   const Scene s = MakeScene();
-  for (double lambda : {-1.0, double(NAN), double(INFINITY)}) {
+  for (double reach : {-1.0, 91.0, double(NAN), double(INFINITY)}) {
     EdgeAwareFillOptions o;
-    o.lambda = lambda;
+    o.reach_deg = reach;
     std::string error;
     EXPECT_FALSE(o.Check(&error));
-    EXPECT_NE(error.find("lambda"), std::string::npos);
+    EXPECT_NE(error.find("reach_deg"), std::string::npos);
     EXPECT_THROW(EdgeAwareFill(s.planes, s.samples, s.image, s.camera, s.linear, o),
                  std::invalid_argument);
   }

@@ -1,13 +1,13 @@
 # Suite F: the seeded chain with the LiDAR fallback's gaps filled along the image's edges (issue 13): the
 # fallback rules scored after one PatchMatch run (seed_fallback_benchmark, 5 % of each scan), the seed study with
 # configs/kitti.yaml as committed (5 % and 50 % of each scan, one accumulated neighbour), and the same 5 % study
-# with the linear interpolation as the fallback (seeds.lidar.fill.lambda 0), side by side. Runs on the sets
+# with the linear interpolation as the fallback (seeds.lidar.fill.reach_deg 0), side by side. Runs on the sets
 # present under .devdata (pack_kitti.py output; both together exceed what one call can carry).
 F="$B seed_fallback_benchmark"
 U="$B urbanmvs-gpu"
 D04=kitti_odometry_04
 D13=kitti_raw_2011_09_26_drive_0013_f0-59/2011_09_26/2011_09_26_drive_0013_sync
-{ cat configs/kitti.yaml; printf 'seeds:\n  lidar:\n    fill:\n      lambda: 0\n'; } >"$OUT/linear.yaml"
+{ cat configs/kitti.yaml; printf 'seeds:\n  lidar:\n    fill:\n      reach_deg: 0\n'; } >"$OUT/linear.yaml"
 { cat configs/kitti.yaml; printf 'seeds:\n  lidar:\n    accumulate_frames: 1\n'; } >"$OUT/acc1.yaml"
 for D in $D04 $D13; do
   [ -d .devdata/$D ] || continue

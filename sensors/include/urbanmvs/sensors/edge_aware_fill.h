@@ -17,9 +17,10 @@
 namespace urbanmvs::sensors {
 
 struct EdgeAwareFillOptions {
-  // Smoothness weight of the smoother (how far the depths spread), >= 0; 0 = no image: the gaps
-  // keep the linear interpolation.
-  double lambda = 100.0;
+  // The smoother's length scale, degrees of view (an angle, so one value suits any resolution: the
+  // smoother's weight is (reach in pixels)^2), >= 0; 0 = no image: the gaps keep the linear
+  // interpolation.
+  double reach_deg = 0.8;
   // Intensity step, grey levels of 0-255, at which spreading across an edge fades, > 0.
   double sigma_color = 6.0;
 
@@ -28,14 +29,14 @@ struct EdgeAwareFillOptions {
 
 template <class V>
 void VisitFields(EdgeAwareFillOptions& o, V& v) {
-  v("lambda", o.lambda);
+  v("reach_deg", o.reach_deg);
   v("sigma_color", o.sigma_color);
 }
 
 // Depth at every pixel of `image` (grey or RGB, guided by its grey levels; the size of `planes`):
 // the plane where planes.valid, elsewhere the spread of the planes' and the samples' depths;
 // `linear` (the seeds' interpolation, SeedOnlyDepth) where nothing spreads, and everywhere outside
-// the planes when options.lambda is 0 or the image is empty (a sequence read without images).
+// the planes when options.reach_deg is 0 or the image is empty (a sequence read without images).
 // Throws std::invalid_argument on bad options or sizes.
 ImageF EdgeAwareFill(const SeedMap& planes, const SparseDepth& samples, const ImageU8& image,
                      const PinholeCamera& camera, const ImageF& linear,

@@ -43,7 +43,7 @@ struct LidarSeedOptions {
   TrianglePlaneOptions triangles;  // section "triangles"
   int window = 5;                  // kDensify: window side, pixels, odd, >= 1
   // PatchMatch's fallback between the seed planes: the gaps filled along the frame's image edges
-  // (fill.lambda 0: the seeds' linear interpolation, as SeedOnlyDepth).
+  // (fill.reach_deg 0: the seeds' linear interpolation, as SeedOnlyDepth).
   EdgeAwareFillOptions fill;  // section "fill"
   SeedQualityOptions quality;
 
