@@ -16,6 +16,10 @@ bool StereoSeedOptions::Check(std::string* error) const {
   if (!stereo.Check(error)) return false;
   URBANMVS_CHECK_OPTION_GE(sample_step, 1);
   URBANMVS_CHECK_OPTION(window >= 1 && window % 2 == 1, window, "must be odd and >= 1");
+  if (!fill.Check(error)) {
+    if (error != nullptr) *error = "fill." + *error;
+    return false;
+  }
   if (!quality.Check(error)) {
     if (error != nullptr) *error = "quality." + *error;
     return false;
@@ -103,6 +107,11 @@ class StereoSeedProvider : public SeedProvider {
       if (depth.InBounds(x, y) && std::isfinite(s.depth) && s.depth > 0) depth(x, y) = s.depth;
     }
     return FillNearest(depth);
+  }
+
+  ImageF FallbackDepth(const SeedResult& result, const Frame& frame) const override {
+    return EdgeAwareFill(result.map, result.samples, frame.image, frame.camera,
+                         SeedOnlyDepth(result.samples, frame), options_.fill);
   }
 
  private:

@@ -1,10 +1,11 @@
 // How to fill the gaps between seed planes without PatchMatch: the seeds' linear interpolation in
 // the image (the seed-only baseline) against sensors::EdgeAwareFill, which follows the image's
 // edges, at a grid of settings. LiDAR seeds as in the seed study (the same split of every scan into
-// seeds and held-out points, scored on the held-out points). Prints a table and writes JSON.
+// seeds and held-out points, scored on the held-out points), or stereo seeds scored on the same
+// points. Prints a table and writes JSON.
 //
 //   seed_fill_benchmark DATASET [--config FILE] [--frames A:B] [--downscale N] [--seed-fraction F]
-//                       [--reaches DEG,..] [--sigmas S,..] [--json OUT]
+//                       [--provider lidar|stereo] [--reaches DEG,..] [--sigmas S,..] [--json OUT]
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -39,13 +40,15 @@ struct Variant {
 };
 
 int Run(int argc, char** argv) {
-  cli::Args args(argc, argv,
-                 {"config", "frames", "downscale", "seed-fraction", "json", "reaches", "sigmas"},
-                 {"quiet"});
+  cli::Args args(
+      argc, argv,
+      {"config", "frames", "downscale", "seed-fraction", "json", "reaches", "sigmas", "provider"},
+      {"quiet"});
   if (args.Help() || args.Positional().size() != 1) {
     std::cout
         << "usage: seed_fill_benchmark DATASET [--config FILE] [--frames A:B] [--downscale N]\n"
-           "  [--seed-fraction F] [--reaches a,b,..] [--sigmas a,b,..] [--json OUT]\n";
+           "  [--seed-fraction F] [--provider lidar|stereo] [--reaches a,b,..] [--sigmas a,b,..]\n"
+           "  [--json OUT]\n";
     return args.Help() ? 0 : 2;
   }
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
@@ -58,15 +61,17 @@ int Run(int argc, char** argv) {
   dataset.first_frame = range.first;
   dataset.last_frame = range.second;
   dataset.load_scans = true;
+  const std::string provider_name = args.Get("provider", "lidar");
+  dataset.load_right = dataset.load_right || provider_name == "stereo";
   const double fraction = args.GetDouble("seed-fraction", 0.05);
   Sequence seq = io::ReadDataset(path, dataset);
   const int downscale = args.GetInt("downscale", 1);
   if (downscale > 1) seq = studies::DownsampleSequence(seq, downscale);
 
   std::vector<Variant> variants(2);
-  variants[0].name = "seeds alone (linear)";
+  variants[0].name = "seeds alone";
   variants[0].planes = false;
-  variants[1].name = "planes + linear";
+  variants[1].name = "seed map + seeds alone";
   auto list = [&](const char* key, std::vector<double> values) {
     if (!args.Has(key)) return values;
     values.clear();
@@ -98,7 +103,7 @@ int Run(int argc, char** argv) {
     gt.occlusion_window = eval::ScaledOcclusionWindow(f.camera.fx);
     gts.push_back(eval::GroundTruthFromLidar(seq.scans[i], seq.T_camera_lidar, f.camera, gt));
   }
-  auto provider = sensors::CreateSeedProvider("lidar", config);
+  auto provider = sensors::CreateSeedProvider(provider_name, config);
   provider->Prepare(seed_seq);
   const eval::EvalOptions metrics;
   for (int i = 0; i < seq.size(); ++i) {
@@ -124,8 +129,9 @@ int Run(int argc, char** argv) {
     std::fprintf(stderr, "\rframe %d/%d", i + 1, seq.size());
   }
   std::fprintf(stderr, "\n");
-  std::printf("seed fill: %s, %d frames of %dx%d, LiDAR seeds (fraction %.2f)\n", path.c_str(),
-              seq.size(), seq.frames[0].camera.width, seq.frames[0].camera.height, fraction);
+  std::printf("seed fill: %s, %d frames of %dx%d, %s seeds (LiDAR fraction %.2f)\n", path.c_str(),
+              seq.size(), seq.frames[0].camera.width, seq.frames[0].camera.height,
+              provider_name.c_str(), fraction);
   std::printf("%-36s %8s %8s %8s %8s %8s\n", "variant", "AbsRel", "RMSE", "compl", "inside",
               "outside");
   std::ofstream json;

@@ -80,7 +80,7 @@ class SeedProvider {
   // the default is false: a few hundred keypoints interpolate worse than PatchMatch matches.
   virtual bool FallBackToSeeds() const { return false; }
   // The depth PatchMatch falls back to: the seeds with whatever help the frame's own image gives
-  // (LiDAR: its planes, the gaps filled along the image's edges, sensors/edge_aware_fill.h). The
+  // (LiDAR, stereo: the gaps filled along the image's edges, sensors/edge_aware_fill.h). The
   // default is SeedOnlyDepth(). Thread-safe.
   virtual ImageF FallbackDepth(const SeedResult& result, const Frame& frame) const;
 

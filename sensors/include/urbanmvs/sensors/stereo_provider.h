@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "urbanmvs/sensors/edge_aware_fill.h"
 #include "urbanmvs/sensors/seed_provider.h"
 #include "urbanmvs/sensors/stereo_depth.h"
 
@@ -15,6 +16,9 @@ struct StereoSeedOptions {
   StereoOptions stereo;  // flat keys
   int sample_step = 1;   // keep every sample_step-th pixel in x and y as a sample, >= 1
   int window = 1;        // window side each sample seeds, pixels, odd, >= 1
+  // PatchMatch's fallback: the matcher's depth, its holes filled along the image's edges
+  // (fill.reach_deg 0: the nearest matched pixel, as SeedOnlyDepth).
+  EdgeAwareFillOptions fill;  // section "fill"
   SeedQualityOptions quality;
 
   bool Check(std::string* error) const;
@@ -25,6 +29,7 @@ void VisitFields(StereoSeedOptions& o, V& v) {
   VisitFields(o.stereo, v);
   v("sample_step", o.sample_step);
   v("window", o.window);
+  v.Section("fill", o.fill);
   v.Section("quality", o.quality);
 }
 
