@@ -21,3 +21,8 @@ done
 for f in "$OUT"/json/*/seed_study.csv; do echo "# $f"; cat "$f"; done > "$OUT/all_studies.csv"
 grep -A40 '^seed fallback' "$OUT/log.txt" | grep -v '^\[' > "$OUT/fallback_tables.txt"
 cat "$OUT/all_studies.csv" "$OUT/fallback_tables.txt"
+# Stereo seeds (SGBM, its holes filled along the image's edges) where the pack has the right images.
+if [ -d .devdata/$D04/image_3 ]; then
+  run study_${D04}_stereo 300 $U seed-study .devdata/$D04 --config configs/kitti.yaml --backend cuda --providers stereo --counts all --seed-fraction 0.05 --out "$OUT/json/study_${D04}_stereo" --quiet
+  for f in "$OUT"/json/study_${D04}_stereo/seed_study.csv; do echo "# $f"; cat "$f"; done
+fi
