@@ -20,11 +20,6 @@ patch_match:
   # evidence (5 % of the scan as seeds, 51 frames on the GPU: the seeded AbsRel was 56 % of the unseeded
   # run's with the default weight 4, 47 % with 8; docs/BENCHMARKS.md).
   seed_prior_weight: 8.0
-  # Between the seed planes PatchMatch's depth replaces the seeds' fallback (the gaps filled along the image's
-  # edges) only where its cost is below 0.1 (default 0.2) and 2 sources agree: the better the fallback, the
-  # surer PatchMatch must be. Chosen on drive 0013, where it lowers the seeded AbsRel and RMSE; on odometry 04
-  # the RMSE falls and the AbsRel rises slightly (docs/BENCHMARKS.md, 2026-12-22).
-  seed_fallback_cost: 0.1
   # The road plane from the rig: KITTI's cameras sit 1.65 m above the road. The plane is one more
   # hypothesis of every pixel update, and no surface lies more than 0.5 m below it (a car that drives
   # ahead at the recording car's speed has no parallax and would otherwise land underground).
