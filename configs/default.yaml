@@ -71,8 +71,9 @@ patch_match:
   seed_prior_weight: 4.0        # weight of the seed prior against the photometric cost (planar prior: 1)
   # What the result keeps of its seeds: at the end the seed planes stay, and between them a pixel keeps
   # PatchMatch's depth only where its cost is below seed_fallback_cost and at least seed_fallback_views
-  # source views agree with it (fusion's check); elsewhere it takes the seeds' own depth (their Delaunay
-  # interpolation; stereo: its depth, holes filled). seed_fallback_cost 0 = off (the paper).
+  # source views agree with it (fusion's check); elsewhere it takes the seeds' fallback (LiDAR: the planes, the
+  # gaps between them filled along the image's edges, seeds.lidar.fill; stereo: its depth, holes filled the same
+  # way). seed_fallback_cost 0 = off (the paper).
   seed_fallback_cost: 0.2
   seed_fallback_views: 2
   # Execution.

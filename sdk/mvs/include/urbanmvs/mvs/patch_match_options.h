@@ -108,10 +108,10 @@ struct PatchMatchOptions {
   // PatchMatch's depth only where its cost is below seed_fallback_cost and at least
   // seed_fallback_views source views agree with it (fusion's check: reprojection < 2 px, depth
   // within 1 %; counted after the geometric passes: without them no result is verified and
-  // seed_fallback_views > 0 keeps the seeds everywhere); elsewhere it takes the seeds'
-  // interpolation. seed_fallback_cost 0 = off (the seeds only guide PatchMatch, the paper), in
-  // [0, 2]; seed_fallback_views in [0, num_sources]. Chosen on KITTI raw drive 0013 and confirmed
-  // on odometry 04 (docs/BENCHMARKS.md).
+  // seed_fallback_views > 0 keeps the seeds everywhere); elsewhere it takes the seeds' fallback
+  // (LiDAR, stereo: the gaps filled along the image's edges). seed_fallback_cost 0 = off (the seeds
+  // only guide PatchMatch, the paper), in [0, 2]; seed_fallback_views in [0, num_sources]. Chosen
+  // on KITTI raw drive 0013 and confirmed on odometry 04 (docs/BENCHMARKS.md).
   float seed_fallback_cost = 0.2f;
   int seed_fallback_views = 2;
 
