@@ -63,15 +63,6 @@ void ToParameters(const Pose& pose, double* x) {
   for (int i = 0; i < 3; ++i) x[4 + i] = pose.translation()(i);
 }
 
-// The pose a fraction `f` of the way from `a` to `b` (rotation about the axis of R_b R_a^T).
-Pose Interpolate(const Pose& a, const Pose& b, double f) {
-  const Eigen::AngleAxisd r(b.linear() * a.linear().transpose());
-  Pose out = Pose::Identity();
-  out.linear() = Eigen::AngleAxisd(f * r.angle(), r.axis()).toRotationMatrix() * a.linear();
-  out.translation() = a.translation() + f * (b.translation() - a.translation());
-  return out;
-}
-
 void CheckInputs(const Sequence& seq, const LidarCameraOptions& options) {
   std::string error;
   if (!options.Check(&error)) throw std::invalid_argument("LidarCameraOptions: " + error);
@@ -239,6 +230,7 @@ bool LidarCameraOptions::Check(std::string* error) const {
   URBANMVS_CHECK_OPTION(final_passes >= 1 && final_passes <= 10, final_passes,
                         "must be in [1, 10]");
   URBANMVS_CHECK_OPTION_GT(min_cost_rise, 0.0);
+  URBANMVS_CHECK_OPTION_GT(max_coupling, 0.0);
   URBANMVS_CHECK_OPTION_GE(outlier_residual, 0.0);
   URBANMVS_CHECK_OPTION_GE(gnss_neighbor_frames, -1);
   return true;
@@ -271,7 +263,7 @@ ExtrinsicProfile ProfileLidarCamera(const Sequence& seq, const Pose& T_camera_li
   h << rotation_step, rotation_step, rotation_step, translation_step, translation_step,
       translation_step;
   const internal::CostLandscape l = internal::SampleLandscape(
-      costs, T_camera_lidar, h, options.loss_scale, 2, false, options.num_threads);
+      costs, T_camera_lidar, h, options.loss_scale, 2, -1, options.num_threads);
   ExtrinsicProfile profile;
   profile.num_points = static_cast<int>(tracks.size());
   profile.num_residuals = static_cast<int>(costs.size());
@@ -326,8 +318,8 @@ internal::CostLandscape LandscapeAt(const Sequence& seq, const Workspace& w, con
                                     const LidarCameraOptions& options) {
   const Costs costs =
       MakeCosts(seq, w, PickPoints(seq, w, T, options), T, 0, options.patch_spacing);
-  return internal::SampleLandscape(costs, T, LandscapeSteps(), options.loss_scale, 1, true,
-                                   options.num_threads);
+  return internal::SampleLandscape(costs, T, LandscapeSteps(), options.loss_scale, 1,
+                                   options.min_cost_rise, options.num_threads);
 }
 
 struct Solution {
@@ -356,13 +348,16 @@ Solution Solve(const Sequence& seq, const Workspace& w, const Pose& initial,
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   std::unique_ptr<ceres::Problem> problem;
-  double x[6];
+  // The change from `initial` over all stages: held axes stay exactly at 0 (rotations composed pass
+  // by pass would leak into them at second order).
+  double x[6] = {0, 0, 0, 0, 0, 0};
   std::vector<int> schedule;
   for (int level = options.num_scales - 1; level > 0; --level) schedule.push_back(level);
   for (int pass = 0; pass < options.final_passes; ++pass) schedule.push_back(0);
   for (size_t stage = 0; stage < schedule.size(); ++stage) {
     const int level = schedule[stage];
     const Pose start = out.T;
+    const internal::Vector6d before = Eigen::Map<const internal::Vector6d>(x);
     // Points, their reference pixels and their visibility follow the current estimate.
     const std::vector<PointTrack> tracks = PickPoints(seq, w, start, options);
     const double spacing = options.patch_spacing * std::ldexp(1.0, level);
@@ -371,14 +366,13 @@ Solution Solve(const Sequence& seq, const Workspace& w, const Pose& initial,
     int outliers = 0;
     if (level == 0 && options.outlier_residual > 0) {
       const internal::CostLandscape l = internal::SampleLandscape(
-          costs, start, LandscapeSteps(), options.loss_scale, 1, false, options.num_threads);
+          costs, start, LandscapeSteps(), options.loss_scale, 1, -1, options.num_threads);
       const double limit = options.outlier_residual * options.outlier_residual;
       for (size_t i = 0; i < keep.size(); ++i) {
         keep[i] = l.min_squared_norm[i] <= limit;
         outliers += keep[i] ? 0 : 1;
       }
     }
-    std::fill(x, x + 6, 0.0);
     problem = std::make_unique<ceres::Problem>(problem_options);
     problem->AddParameterBlock(x, 6);
     if (static_cast<int>(fixed_axes.size()) == 6) {
@@ -391,7 +385,7 @@ Solution Solve(const Sequence& seq, const Workspace& w, const Pose& initial,
       if (!keep[i]) continue;
       auto* cost =
           new ceres::AutoDiffCostFunction<internal::ExtrinsicChangeCost, internal::kPatchSize, 6>(
-              new internal::ExtrinsicChangeCost(std::move(costs[i]), start));
+              new internal::ExtrinsicChangeCost(std::move(costs[i]), initial));
       problem->AddResidualBlock(cost, &loss, x);
       ++residuals;
     }
@@ -408,9 +402,9 @@ Solution Solve(const Sequence& seq, const Workspace& w, const Pose& initial,
     out.num_points = static_cast<int>(tracks.size());
     out.num_residuals = residuals;
     out.num_outliers = outliers;
-    const internal::Vector6d change = Eigen::Map<const internal::Vector6d>(x);
-    const Pose solved = internal::OffsetExtrinsic(start, change);
-    out.T = solved;
+    const internal::Vector6d solved = Eigen::Map<const internal::Vector6d>(x);
+    out.T = internal::OffsetExtrinsic(initial, solved);
+    const Eigen::Matrix<double, 6, 1> change = ExtrinsicDifference(out.T, start);
     LogDebug(StrCat("calib: level ", level, ": ", tracks.size(), " points, ", residuals,
                     " residuals (", outliers, " outliers dropped), cost ", summary.initial_cost,
                     " -> ", summary.final_cost, " in ", summary.iterations.size(),
@@ -425,7 +419,9 @@ Solution Solve(const Sequence& seq, const Workspace& w, const Pose& initial,
     // passes follow (see kPassRelaxation); the last pass keeps its solution, which the covariance
     // below describes.
     if (stage > 0 && schedule[stage - 1] == 0 && stage + 1 < schedule.size()) {
-      out.T = Interpolate(start, solved, kPassRelaxation);
+      Eigen::Map<internal::Vector6d> relaxed(x);
+      relaxed = before + kPassRelaxation * (solved - before);
+      out.T = internal::OffsetExtrinsic(initial, relaxed);
     }
   }
   // Uncertainty at the finest level: the parameters are the change itself (rotation vector on the
@@ -464,7 +460,7 @@ RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
   // Which axes move: every one at first (a start a degree off lies outside the basin of the
   // finest scale, where the cost's curvature says nothing), then those the cost pins down at the
   // solution, until the set settles.
-  internal::Vector6d joint_rise;
+  internal::Vector6d joint_rise, coupling;
   std::vector<bool> fixed(6, false);
   Solution solution;
   internal::CostLandscape landscape;
@@ -473,7 +469,8 @@ RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
     solution = Solve(seq, w, initial, fixed, options);
     result.rounds = round;
     landscape = LandscapeAt(seq, w, solution.T, options);
-    seen = internal::ObservableAxes(landscape, options.min_cost_rise, &joint_rise);
+    seen = internal::ObservableAxes(landscape, options.min_cost_rise, options.max_coupling,
+                                    &joint_rise, &coupling);
     const internal::Vector6d alone = internal::AxisRise(landscape);
     LogDebug(StrCat("calib: solve ", round, ": cost rise per axis alone ", alone(0), " ", alone(1),
                     " ", alone(2), " ", alone(3), " ", alone(4), " ", alone(5), ", jointly ",
@@ -489,7 +486,8 @@ RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
       solution = Solve(seq, w, initial, fixed, options);
       result.rounds = round + 1;
       landscape = LandscapeAt(seq, w, solution.T, options);
-      internal::ObservableAxes(landscape, options.min_cost_rise, &joint_rise);
+      internal::ObservableAxes(landscape, options.min_cost_rise, options.max_coupling, &joint_rise,
+                               &coupling);
       break;
     }
     fixed = next;
@@ -505,6 +503,7 @@ RefinementResult RefineLidarCamera(const Sequence& seq, const Pose& initial,
   for (int a = 0; a < 6; ++a) {
     result.observable[a] = options.fix_unobservable ? !fixed[a] : seen[a];
     result.joint_rise(a) = result.observable[a] ? joint_rise(a) : 0.0;
+    result.coupling(a) = result.observable[a] ? coupling(a) : 0.0;
   }
   result.axis_rise = internal::AxisRise(landscape);
   result.num_points = solution.num_points;

@@ -58,7 +58,8 @@ const char kUsage[] =
     "the\n"
     "                 correction per axis, its standard deviation, whether the drive shows the\n"
     "                 axis (the cost's rise 0.5 deg / 5 cm along it, alone and with the other\n"
-    "                 axes free; an axis it does not show is held at its value) and the score\n"
+    "                 axes free, and the pull of the held axes on it; an axis it does not show\n"
+    "                 is held at its value) and the score\n"
     "                 before and after, and writes the sensor rig with the refined LiDAR pose\n"
     "                 (--out). With GPS/IMU poses (KITTI raw) and a right camera it compares\n"
     "                 the scans with their stereo partners alone (calib.gnss_neighbor_frames).\n"
@@ -214,20 +215,24 @@ int RefineLidar(const Args& args) {
       r.num_scans, r.num_points, r.num_residuals, r.num_outliers, r.iterations, r.rounds,
       r.seconds);
   // The cost's rise two steps (0.25 deg / 2.5 cm) along each axis at the solution: alone, and
-  // with the other observable axes re-adjusted (what decides observability).
-  std::printf("\n%-18s %10s %8s %5s  %-16s %7s %7s\n", "axis", "change", "sigma", "unit",
-              "observable", "rise", "joint");
+  // with the other observable axes re-adjusted; and the most a held axis pulls it (steps per
+  // step): what decides observability.
+  std::printf("\n%-18s %10s %8s %5s  %-16s %7s %7s %6s\n", "axis", "change", "sigma", "unit",
+              "observable", "rise", "joint", "pull");
   for (int a = 0; a < 6; ++a) {
     const bool rotation = a < 3;
     const double change =
         rotation ? r.rotation_change(a) / kDegree : r.translation_change(a - 3) * 100;
     const double sigma = r.sigma(a) / (rotation ? kDegree : 0.01);
     const char* held = options.fix_unobservable ? "no (held)" : "no";
-    char joint[16] = "-";
-    if (r.observable[a]) std::snprintf(joint, sizeof(joint), "%6.1f%%", 100 * r.joint_rise(a));
-    std::printf("%-18s %10.*f %8.*f %5s  %-16s %6.1f%% %7s\n", kRefineAxisNames[a],
+    char joint[16] = "-", pull[16] = "-";
+    if (r.observable[a]) {
+      std::snprintf(joint, sizeof(joint), "%6.1f%%", 100 * r.joint_rise(a));
+      std::snprintf(pull, sizeof(pull), "%6.2f", r.coupling(a));
+    }
+    std::printf("%-18s %10.*f %8.*f %5s  %-16s %6.1f%% %7s %6s\n", kRefineAxisNames[a],
                 rotation ? 4 : 2, change, rotation ? 4 : 2, sigma, rotation ? "deg" : "cm",
-                r.observable[a] ? "yes" : held, 100 * r.axis_rise(a), joint);
+                r.observable[a] ? "yes" : held, 100 * r.axis_rise(a), joint, pull);
   }
   if (!r.covariance_valid) std::printf("(covariance not available: rank deficient)\n");
   std::printf("\n");

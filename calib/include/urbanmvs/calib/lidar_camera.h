@@ -21,15 +21,20 @@
 //    areas). Images are sampled by ceres::BiCubicInterpolator on a Gaussian scale space (coarse
 //    to fine, points re-picked and visibility recomputed at each scale, the finest solved a few
 //    times until the points picked for the estimate reproduce it); robust (Huber) loss against
-//    outliers (moving objects, reflections, misjudged occlusion);
-//  - T_camera_lidar is a quaternion + translation on ceres::ProductManifold<QuaternionManifold,
-//    EuclideanManifold<3>>; its uncertainty comes from ceres::Covariance at the solution.
+//    outliers (moving objects, reflections, misjudged occlusion), and at the finest scale the
+//    pairs whose residual stays large wherever a nearby extrinsic puts them are dropped;
+//  - the unknown is the change of T_camera_lidar from a pass's start, a rotation vector (camera
+//    side) and a translation, so that single camera axes can be held (ceres::SubsetManifold);
+//    ceres::Covariance at the solution gives RefinementResult::sigma.
 // What can be observed depends on the scene: a point moved along the surface it lies on stays
 // consistent, so on a straight road lined with walls a translation along the road is weakly
 // constrained (only surfaces facing the car see it, and the driving motion gives them little
-// parallax: the stereo partners' sideways baseline gives them more); RefinementResult::sigma
-// says how weakly (as a lower bound: on KITTI the estimates from quarters of a drive spread
-// several times more than their sigma).
+// parallax: the stereo partners' sideways baseline gives them more). `sigma` is a poor guide to
+// that (a lower bound: on KITTI the estimates from quarters of a drive spread several times more
+// than their sigma), so the refinement measures it from the cost itself: its curvature along each
+// axis at the solution, sampled at the steps of `calib check`, with the other axes free to trade
+// against it (LidarCameraOptions::min_cost_rise). The axes the drive does not show keep their
+// starting value and are reported as not observable.
 //
 // Axes are those of the camera (x right, y down, z forward): the rotation change is the rotation
 // vector of R_new R_old^T, the translation change is t_new - t_old (where the LiDAR's origin sits
@@ -131,11 +136,21 @@ struct LidarCameraOptions {
   // An axis is observable where the cost, sampled as `calib check` samples it (steps of 0.25 deg /
   // 2.5 cm, points fixed), rises by at least min_cost_rise of itself two steps along the axis once
   // the other observable axes re-adjust (the curvature matrix's 1 / (H^-1)_aa, so an axis the
-  // drive trades against another one, yaw against a sideways shift on a straight road, does not
-  // count as seen twice), > 0. With fix_unobservable the refinement holds the other axes at their
-  // starting value (ceres::SubsetManifold) and reports them as not observable; the set is decided
-  // at the start and again at each solution until it settles.
+  // drive trades against another one, yaw against a sideways shift, does not count as seen), > 0.
+  // A flat axis lets any small bias of the cost move the optimum far. 0.004 lies between the
+  // synthetic street's forward axis (0.56 %, recovered to 0.3 cm) and KITTI odometry 04's x and z
+  // (0.26 % and 0.06 %: x lands 7 cm from KITTI's value from every start, z anywhere in -3 ..
+  // +8 cm). With fix_unobservable the refinement holds the other axes at their starting value
+  // (ceres::SubsetManifold) and reports them as not observable: a first solve frees every axis
+  // (a start a degree off lies outside the finest scale's basin), then the set measured at each
+  // solution is held from the start until it settles.
   double min_cost_rise = 0.004;
+  // An axis a held one pulls by more than this many steps per step (the shift of its optimum when
+  // the held axis is off, from the curvature matrix) is held too: it follows the held axis's
+  // error, whatever its own curvature, > 0. On KITTI 04 (frames 0-20) the yaw's pull from x, which
+  // the drive does not show, measures 0.37, the other axes' at most 0.01; x held 5 cm off moved
+  // the yaw by 0.54 deg (1.1 steps per step: the local estimate is low).
+  double max_coupling = 0.25;
   bool fix_unobservable = true;
   // Grey levels: a (point, frame) pair whose residual norm stays above this at every sample of
   // the cost around a finest pass's start (there and one step either way along each axis) is
@@ -179,6 +194,7 @@ void VisitFields(LidarCameraOptions& o, V& v) {
   v("final_passes", o.final_passes);
   v("num_threads", o.num_threads);
   v("min_cost_rise", o.min_cost_rise);
+  v("max_coupling", o.max_coupling);
   v("fix_unobservable", o.fix_unobservable);
   v("outlier_residual", o.outlier_residual);
   v("gnss_neighbor_frames", o.gnss_neighbor_frames);
@@ -223,6 +239,9 @@ struct RefinementResult {
   bool observable[6] = {true, true, true, true, true, true};
   Eigen::Matrix<double, 6, 1> axis_rise = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 1> joint_rise = Eigen::Matrix<double, 6, 1>::Zero();
+  // Per observable axis, the most a held axis pulls it (steps per step; 0 where none is held or
+  // the axis is not observable), at the solution.
+  Eigen::Matrix<double, 6, 1> coupling = Eigen::Matrix<double, 6, 1>::Zero();
   int num_outliers = 0;     // pairs dropped from the last finest pass (outlier_residual)
   int rounds = 0;           // solves until the observable axes settled
   ConsistencyScore before;  // at initial_T_camera_lidar
