@@ -213,5 +213,26 @@ TEST(CalibCli, CheckWithoutRightCameraAndPerturbed) {
   }
 }
 
+// The drive-0009 sample (OXTS poses, a right camera): refine-lidar compares the scans with their
+// stereo partners alone and says so, and reports per axis whether the drive shows it; the axes it
+// does not show keep KITTI's value (measured: x and z, docs/BENCHMARKS.md).
+TEST(CalibCli, RefineWithGnssPosesReportsObservability) {
+  URBANMVS_REQUIRE_DATA(data,
+                        "kitti_raw_2011_09_26_drive_0009_f0-4/2011_09_26/"
+                        "2011_09_26_drive_0009_sync");
+  const RunResult r = Urbanmvs("calib refine-lidar " + data);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("poses from GPS/IMU and a right camera: the scans are compared with 0 "
+                          "neighbouring frames"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("observable"), std::string::npos) << r.output;
+  const size_t row = r.output.find("trans z (forward)");
+  ASSERT_NE(row, std::string::npos) << r.output;
+  const std::string line = r.output.substr(row, r.output.find('\n', row) - row);
+  EXPECT_NE(line.find(" 0.00 "), std::string::npos) << line;
+  EXPECT_NE(line.find("no (held)"), std::string::npos) << line;
+}
+
 }  // namespace
 }  // namespace urbanmvs::calib
