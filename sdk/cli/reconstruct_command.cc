@@ -14,7 +14,9 @@
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
 #include "urbanmvs/core/timer.h"
+#include "urbanmvs/eval/depth_preview.h"
 #include "urbanmvs/export/map_export.h"  // ExportOptions only, unless URBANMVS_CLI_WITH_EXPORT
+#include "urbanmvs/io/depth_io.h"
 #include "urbanmvs/pipeline/reconstructor.h"
 #include "urbanmvs/sensors/seed_provider.h"
 
@@ -25,7 +27,8 @@ namespace {
 
 const char kUsage[] =
     "usage: urbanmvs reconstruct [DATASET] --out MAP_DIR [--config FILE] [--frames A:B]\n"
-    "                            [--backend cpu|cuda] [--seeds PROVIDER] [--resume] [--quiet]\n"
+    "                            [--backend cpu|cuda] [--seeds PROVIDER] [--previews] [--resume]\n"
+    "                            [--quiet]\n"
     "\n"
     "Reconstructs a dense 3D map: seeds (config seeds.provider) -> PatchMatch MVS with the\n"
     "refiner at every scale -> multi-view fusion -> a tile map in MAP_DIR, exported as one\n"
@@ -43,12 +46,17 @@ const char kUsage[] =
 }  // namespace
 
 int RunReconstruct(int argc, char** argv) {
-  const Args args(argc, argv, {"out", "config", "frames", "backend", "seeds"}, {"resume", "quiet"});
+  const Args args(argc, argv, {"out", "config", "frames", "backend", "seeds"},
+                  {"previews", "resume", "quiet"});
   if (args.Help()) {
-    std::cout << kUsage << sensors::SeedProviderNames()
-              << "\n  --resume          continue an interrupted run in MAP_DIR (no point is added "
-                 "twice)\n"
-                 "  --quiet           warnings and errors only\n";
+    std::cout
+        << kUsage << sensors::SeedProviderNames()
+        << "\n  --previews        also write each frame's depth preview (MAP_DIR/preview/NAME.png,"
+           "\n                    1-80 m) and matching cost (MAP_DIR/cost/NAME.cost.bin, 4 bytes a"
+           "\n                    pixel), as `urbanmvs depth` does, for `urbanmvs view`\n"
+           "  --resume          continue an interrupted run in MAP_DIR (no point is added "
+           "twice)\n"
+           "  --quiet           warnings and errors only\n";
     return 0;
   }
   if (args.Positional().size() > 1) throw UsageError("expected at most one DATASET (see --help)");
@@ -74,6 +82,15 @@ int RunReconstruct(int argc, char** argv) {
     progress->Advance();
     if (done == to_do) progress->Finish();
   };
+  if (args.Has("previews")) {
+    for (const char* sub : {"preview", "cost"}) fs::create_directories(out / sub);
+    callbacks.on_depth = [&](int frame, const DepthNormalMaps& maps) {
+      if (maps.empty()) return;
+      const std::string name = fs::path(sequence.frames[frame].name).stem().string();
+      eval::WriteDepthPreview((out / "preview" / (name + ".png")).string(), maps.depth, 1.0, 80.0);
+      io::WriteColmapArray((out / "cost" / (name + ".cost.bin")).string(), maps.cost);
+    };
+  }
   const pipeline::ReconstructReport report =
       reconstructor.Run(sequence, out.string(), source, args.Has("resume"), callbacks);
 

@@ -13,3 +13,8 @@ urbanmvs_add_test(ablation_command_test
   SOURCES ablation_command_test.cc ${PROJECT_SOURCE_DIR}/sdk/cli/ablation_command.cc
   DEPS urbanmvs::mvs urbanmvs::refine urbanmvs::eval urbanmvs::io urbanmvs::sensors urbanmvs::studies
     urbanmvs::gpu urbanmvs::pipeline urbanmvs_cli_args)
+# `urbanmvs reconstruct` (without the export, as in urbanmvs-gpu) on a small synthetic street: --previews.
+urbanmvs_add_test(reconstruct_command_test
+  SOURCES reconstruct_command_test.cc ${PROJECT_SOURCE_DIR}/sdk/cli/reconstruct_command.cc
+  DEPS urbanmvs_cli_setup urbanmvs::eval urbanmvs::io urbanmvs::sim urbanmvs::pipeline urbanmvs_cli_args
+  TIMEOUT 600)

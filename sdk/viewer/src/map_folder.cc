@@ -430,7 +430,8 @@ std::optional<std::string> MapFolder::FrameDepth(int i, std::string* error) {
     } else if (const auto bin = Under("depth/" + e->name + ".depth.bin")) {
       depth = io::ReadColmapDepthMap(bin->string());
     } else {
-      *error = "no depth map of frame " + e->name + " in the folder (urbanmvs depth writes them)";
+      *error = "no depth map of frame " + e->name +
+               " in the folder (reconstruct --previews or urbanmvs depth writes them)";
       return std::nullopt;
     }
     return EncodePng(eval::ColorizeDepth(depth, 1.0, 80.0));
@@ -445,7 +446,8 @@ std::optional<std::string> MapFolder::FrameCost(int i, std::string* error) {
   if (e == nullptr) return std::nullopt;
   const auto bin = Under("cost/" + e->name + ".cost.bin");
   if (!bin) {
-    *error = "no cost map of frame " + e->name + " in the folder (urbanmvs depth writes them)";
+    *error = "no cost map of frame " + e->name +
+             " in the folder (reconstruct --previews or urbanmvs depth writes them)";
     return std::nullopt;
   }
   try {

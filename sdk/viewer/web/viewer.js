@@ -437,8 +437,8 @@ function showFrame(i) {
   $('frame-title').textContent = `frame ${i + 1}/${frames.length}: ${f.name}` +
     (f.index >= 0 ? ` (number ${f.index})` : '') + where;
   setImage('frame-image', f.image, 'no image: the folder does not say which dataset it came from');
-  setImage('frame-depth', f.depth, 'no depth preview (urbanmvs depth DATASET --out MAP writes them)');
-  setImage('frame-cost', f.cost, 'no cost map (urbanmvs depth DATASET --out MAP writes them)');
+  setImage('frame-depth', f.depth, 'no depth preview (urbanmvs reconstruct --previews or urbanmvs depth --out MAP writes them)');
+  setImage('frame-cost', f.cost, 'no cost map (urbanmvs reconstruct --previews or urbanmvs depth --out MAP writes them)');
   if (selectedMarker) { scene.remove(selectedMarker); selectedMarker.geometry.dispose(); selectedMarker = null; }
   if (f.center) {
     const g = new THREE.BufferGeometry();
