@@ -164,7 +164,7 @@ calib:
   final_passes: 4            # solves of the finest scale, points re-picked at each, [1, 10]
   num_threads: 0             # <= 0: all cores
   min_cost_rise: 0.004       # observable: the cost rises this fraction over 0.5 deg / 5 cm, other axes free
-  max_coupling: 0.25         # held too: an axis a held one pulls by more than this many steps per step
+  max_coupling: 0.5          # held too: an axis a held one pulls by more than this many steps per step
   fix_unobservable: true     # hold the axes the drive does not show at their starting value
   outlier_residual: 60.0     # grey levels: pairs above it at every sample around a pass are dropped (0: keep)
   gnss_neighbor_frames: 0    # neighbor_frames with GPS/IMU poses and stereo partners (-1: neighbor_frames)

@@ -90,12 +90,15 @@ std::vector<bool> ObservableAxes(const CostLandscape& l, double min_rise, double
   for (int a = 0; a < 6; ++a) {
     if (alone(a) >= min_rise) kept.push_back(a);
   }
+  // Axes dropped for their pull are held but not flat: what they pull in turn is not counted
+  // (else one coupled pair would hold every axis).
+  std::vector<bool> pulled(6, false);
   Vector6d rise = Vector6d::Zero(), pull = Vector6d::Zero();
   while (!kept.empty()) {
     const int m = static_cast<int>(kept.size());
-    std::vector<int> held;
+    std::vector<int> held;  // the flat ones
     for (int a = 0; a < 6; ++a) {
-      if (std::find(kept.begin(), kept.end(), a) == kept.end()) held.push_back(a);
+      if (!pulled[a] && std::find(kept.begin(), kept.end(), a) == kept.end()) held.push_back(a);
     }
     Eigen::MatrixXd H(m, m), C(m, static_cast<int>(held.size()));
     for (int i = 0; i < m; ++i) {
@@ -134,6 +137,7 @@ std::vector<bool> ObservableAxes(const CostLandscape& l, double min_rise, double
     if (weakest_rise < min_rise) {
       kept.erase(kept.begin() + weakest);
     } else if (most_pull > max_coupling) {
+      pulled[kept[most_pulled]] = true;
       kept.erase(kept.begin() + most_pulled);
     } else {
       break;

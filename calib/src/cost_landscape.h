@@ -50,7 +50,8 @@ Vector6d AxisRise(const CostLandscape& l);
 // a move it can trade against another axis costs less) is dropped while it is below min_rise or
 // the kept block is not positive definite; then the axis that a held one pulls most is dropped
 // while that pull exceeds max_coupling (steps it moves per step of the held axis, H_kk^-1 H_kh:
-// a held axis keeps its start, right or wrong, and an axis tied to it follows that error).
+// a held axis keeps its start, right or wrong, and an axis tied to it follows that error). Only
+// the flat axes pull: an axis held for its pull does not drop others in turn.
 // `joint_rise` and `coupling` get each kept axis's rise and largest pull (0 for dropped axes).
 std::vector<bool> ObservableAxes(const CostLandscape& l, double min_rise, double max_coupling,
                                  Vector6d* joint_rise, Vector6d* coupling);

@@ -3,6 +3,7 @@
 // the true and for a perturbed extrinsic, and one-line errors naming the file and the field.
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -128,7 +129,7 @@ TEST(CalibCli, BadConfigKeyIsAnError) {
 }
 
 // The check passes KITTI's extrinsic and refuses one off by 1 degree / 5 cm; refine-lidar writes
-// a rig whose LiDAR moved back towards KITTI's extrinsic.
+// a rig whose LiDAR's pitch moved back to KITTI's, and holds the axis the drive does not show.
 TEST(CalibCli, CheckAndRefineOnKitti) {
   URBANMVS_REQUIRE_DATA(data, "kitti_odometry_04");
   const std::string config = ::urbanmvs::testing::TempDir("calib_cli_kitti") + "/c.yaml";
@@ -159,10 +160,17 @@ TEST(CalibCli, CheckAndRefineOnKitti) {
   EXPECT_NE(r.output.find("rot x (right)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("wrote " + out), std::string::npos) << r.output;
   const Rig rig = ReadRig(out);
-  const Eigen::Matrix<double, 6, 1> before = ExtrinsicDifference(wrong, truth);
   const Eigen::Matrix<double, 6, 1> after =
       ExtrinsicDifference(rig.Transform("cam0", "velodyne"), truth);
-  EXPECT_LT(after.head<3>().norm(), 0.5 * before.head<3>().norm());
+  // The pitch comes back; x, which these frames do not show (its cost rises 0.1 % over 5 cm), is
+  // reported as not observable and keeps its 5 cm. The yaw, which trades against x here (its
+  // pull 0.37 step per step, under calib.max_coupling), follows the held x by about half a
+  // degree: measured -0.54 deg (docs/BENCHMARKS.md).
+  EXPECT_LT(std::abs(after(0)), 0.2 * testing::kDegree);
+  EXPECT_NEAR(after(3), 0.05, 1e-9);
+  const size_t row = r.output.find("trans x (right)");
+  ASSERT_NE(row, std::string::npos) << r.output;
+  EXPECT_NE(r.output.substr(row, 80).find("no (held)"), std::string::npos) << r.output;
 }
 
 // A degree of yaw (either way) scores under the default --max-score on KITTI odometry 04 (0.141),

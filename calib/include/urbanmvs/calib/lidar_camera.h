@@ -145,12 +145,14 @@ struct LidarCameraOptions {
   // (a start a degree off lies outside the finest scale's basin), then the set measured at each
   // solution is held from the start until it settles.
   double min_cost_rise = 0.004;
-  // An axis a held one pulls by more than this many steps per step (the shift of its optimum when
-  // the held axis is off, from the curvature matrix) is held too: it follows the held axis's
-  // error, whatever its own curvature, > 0. On KITTI 04 (frames 0-20) the yaw's pull from x, which
-  // the drive does not show, measures 0.37, the other axes' at most 0.01; x held 5 cm off moved
-  // the yaw by 0.54 deg (1.1 steps per step: the local estimate is low).
-  double max_coupling = 0.25;
+  // An axis that a flat (held) one pulls by more than this many steps per step (the shift of its
+  // optimum when the held axis is off, from the curvature matrix) is held too: it would follow
+  // the held axis's error, whatever its own curvature, > 0. Measured pulls: the yaw's from x 0.37
+  // on KITTI 04 (frames 0-20; x held 5 cm off moved the yaw by 0.54 deg) and 0.33 on the drive
+  // 0009 sample, the other axes at most 0.07. 0.25 would hold both yaws, and on drive 0009 move
+  // y by 4.8 cm instead (the images put that yaw a degree from KITTI's, and y follows it), so
+  // the pull is reported (RefinementResult::coupling) and only a stronger one holds an axis.
+  double max_coupling = 0.5;
   bool fix_unobservable = true;
   // Grey levels: a (point, frame) pair whose residual norm stays above this at every sample of
   // the cost around a finest pass's start (there and one step either way along each axis) is
