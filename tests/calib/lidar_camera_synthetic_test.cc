@@ -3,17 +3,18 @@
 //
 // Measured with the default options (5 trials, error after refinement; rotation deg, translation
 // cm, camera axes x right, y down, z forward; 640 x 192 stereo images, 16 frames, ~15-20 s per
-// trial on 2 cores):
+// trial on 2 cores, 2026-12-22, every axis reported observable):
 //   trial |   rx      ry      rz   |  tx    ty    tz
-//     0   | -0.0029 -0.0226 -0.0113 | 0.21 -0.03  0.25
-//     1   | -0.0029 -0.0233 -0.0116 | 0.23 -0.03  0.24
-//     2   | -0.0030 -0.0232 -0.0112 | 0.23 -0.03  0.23
-//     3   | -0.0033 -0.0238 -0.0115 | 0.23 -0.04  0.29
-//     4   | -0.0029 -0.0231 -0.0115 | 0.22 -0.03  0.27
-//   worst |  0.0033  0.0238  0.0116 | 0.23  0.04  0.29
-// Every start lands on the same estimate (within 0.001 degree and 0.06 cm). Before the stereo
+//     0   | -0.0027 -0.0221 -0.0109 | 0.21 -0.03  0.23
+//     1   | -0.0029 -0.0229 -0.0116 | 0.22 -0.03  0.23
+//     2   | -0.0030 -0.0223 -0.0113 | 0.21 -0.03  0.27
+//     3   | -0.0033 -0.0236 -0.0114 | 0.22 -0.04  0.33
+//     4   | -0.0030 -0.0233 -0.0114 | 0.22 -0.03  0.32
+//   worst |  0.0033  0.0236  0.0116 | 0.22  0.04  0.33
+// Every start lands on the same estimate (within 0.001 degree and 0.1 cm). Before the stereo
 // partners, the denser points, all 16 scans and the repeated finest passes the worst was 0.067
-// degree and 1.20 / 0.38 / 1.45 cm.
+// degree and 1.20 / 0.38 / 1.45 cm. The forward axis is the weakest: its cost rises 0.6 % over
+// 5 cm with the other axes free (LidarCameraOptions::min_cost_rise is 0.4 %).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,6 +72,8 @@ TEST(LidarCameraSynthetic, RecoversTwoDegreesTenCentimetres) {
       seq, truth, 2 * kDegree, 0.10, kTrials, options, &rng, [](const RefinementResult& r) {
         EXPECT_TRUE(r.covariance_valid);
         EXPECT_GT(r.after.correlation, r.before.correlation);
+        // The street is built to show every axis (see Street()).
+        EXPECT_EQ(testing::ObservableAxes(r), "xyzxyz");
       });
   const Eigen::Matrix<double, 6, 1> worst = testing::PrintWorst(errors);
   // The bounds on every axis: 0.1 degree and 1 cm.
@@ -105,6 +108,33 @@ TEST(LidarCameraSynthetic, StereoPartnersAloneRecoverTheExtrinsic) {
   for (int a = 3; a < 6; ++a) EXPECT_LT(worst(a), 0.01) << "translation axis " << a - 3;
 }
 
+// Poses degraded as GPS/IMU degrades them (KITTI's OXTS: 2 cm per axis, 0.03 degree of roll and
+// pitch, 0.1 degree of heading, independent per frame): with ForGnssPoses the scans are compared
+// with their stereo partners alone, which no pose enters, and the extrinsic is recovered as from
+// exact poses. The neighbouring frames with those poses are measured too, for comparison
+// (docs/BENCHMARKS.md), without a bound.
+TEST(LidarCameraSynthetic, GnssPoseNoisePrefersTheStereoPartners) {
+  std::mt19937_64 noise(23);
+  const Sequence seq =
+      testing::WithGnssPoseNoise(Street().sequence, 0.02, 0.03 * kDegree, 0.1 * kDegree, &noise);
+  const Pose truth = seq.T_camera_lidar;
+  LidarCameraOptions defaults;
+  defaults.image_level = 0;
+  const LidarCameraOptions options = ForGnssPoses(defaults, seq);
+  EXPECT_EQ(options.neighbor_frames, 0);
+  std::mt19937_64 rng(29);
+  const std::vector<Eigen::Matrix<double, 6, 1>> errors = testing::RefineFromPerturbedStarts(
+      seq, truth, 2 * kDegree, 0.10, 3, options, &rng,
+      [](const RefinementResult& r) { EXPECT_EQ(testing::ObservableAxes(r), "xyzxyz"); });
+  const Eigen::Matrix<double, 6, 1> worst = testing::PrintWorst(errors);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(worst(a), 0.1 * kDegree) << "rotation axis " << a;
+  for (int a = 3; a < 6; ++a) EXPECT_LT(worst(a), 0.01) << "translation axis " << a - 3;
+  std::printf("the same poses, neighbouring frames and stereo partners (defaults):\n");
+  std::mt19937_64 rng2(29);
+  testing::PrintWorst(
+      testing::RefineFromPerturbedStarts(seq, truth, 2 * kDegree, 0.10, 3, defaults, &rng2));
+}
+
 // Stereo partners only (neighbor_frames 0) in a sequence without them: an error naming the
 // sequence and what it lacks, not an empty problem.
 TEST(LidarCameraSynthetic, StereoOnlyWithoutRightFramesIsAnInputError) {
@@ -130,7 +160,7 @@ TEST(LidarCameraSynthetic, CheckScoreSeparatesTrueFromPerturbed) {
   const double truth = 1 - ScoreLidarCamera(seq, seq.T_camera_lidar, options).correlation;
   std::mt19937_64 rng(9);
   double best_perturbed = 2;
-  for (int trial = 0; trial < kTrials; ++trial) {
+  for (int trial = 0; trial < 5; ++trial) {
     const Pose wrong = testing::Perturb(seq.T_camera_lidar, 1 * kDegree, 0.05, &rng);
     const double score = 1 - ScoreLidarCamera(seq, wrong, options).correlation;
     std::printf("score: true extrinsic %.4f, perturbed %d: %.4f\n", truth, trial, score);
