@@ -1,4 +1,4 @@
-# UrbanMVS default configuration: the paper's parameters (ALGORITHM.md, "Parameters of the paper").
+# UrbanMVS default configuration: the paper's parameters (../shared/reference/ALGORITHM.md, "Parameters of the paper").
 # Every key mirrors a field of an Options struct (the header named in each section says what it means);
 # unknown keys are errors. Omitted keys keep these defaults.
 
@@ -26,7 +26,7 @@ patch_match:
   # The stereo partner (the rig's second camera at the same instant) as one more source view where the
   # recording has one (KITTI: image_3 / image_03); commands then read it (dataset.load_right).
   stereo_source: true
-  # Search range, metres (BASELINES.md: 0.6-96 m, the widened KITTI range 1-80 m).
+  # Search range, metres (docs/PROTOCOL.md: 0.6-96 m, the widened KITTI range 1-80 m).
   min_depth: 0.6
   max_depth: 96.0
   # Schedule; each stage can be switched off for the paper's ablation.

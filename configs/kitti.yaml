@@ -6,7 +6,7 @@ dataset:
 
 patch_match:
   backend: cuda
-  min_depth: 0.6     # BASELINES.md protocol
+  min_depth: 0.6     # protocol of docs/PROTOCOL.md
   max_depth: 96.0
   min_baseline: 0.05 # KITTI stops at traffic lights: frames closer than 5 cm are not used as sources
   # A stronger geometric term than the paper's (tau 2, lambda_rep 0.1, N_geom 2). Chosen on odometry 04 and

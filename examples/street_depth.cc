@@ -1,5 +1,5 @@
-// The smallest UrbanMVS program: render a synthetic street with exact ground truth, estimate the depth of its
-// middle frame with PatchMatch on the CPU, and report the error.
+// The smallest UrbanMVS program: render a synthetic street with exact ground truth, estimate the
+// depth of its middle frame with PatchMatch on the CPU, and report the error.
 //
 //   street_depth [WIDTH HEIGHT]
 #include <cstdio>
@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   urbanmvs::mvs::PatchMatch patch_match(options);
   const std::vector<urbanmvs::DepthNormalMaps> maps = patch_match.Run(street.sequence);
 
-  const urbanmvs::eval::DepthMetrics m = urbanmvs::eval::ComputeDepthMetrics(maps[1].depth, street.depth[1]);
+  const urbanmvs::eval::DepthMetrics m =
+      urbanmvs::eval::ComputeDepthMetrics(maps[1].depth, street.depth[1]);
   std::printf("frame 1 of the synthetic street (%dx%d): AbsRel %.3f, RMSE %.2f m, d<1.25 %.3f\n",
               street_options.width, street_options.height, m.abs_rel, m.rmse, m.delta1);
   return m.abs_rel < 0.5 ? 0 : 1;

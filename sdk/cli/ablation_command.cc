@@ -35,7 +35,7 @@ const char kUsage[] =
     "\n"
     "Runs the paper's ablation (Table II) on a KITTI dataset and scores every row against the "
     "frames'\n"
-    "own LiDAR (BASELINES.md protocol, dense and mv-filtered). Rows: Baseline (ACMP: single "
+    "own LiDAR (protocol of docs/PROTOCOL.md, dense and mv-filtered). Rows: Baseline (ACMP: single "
     "scale,\n"
     "planar priors, geometric passes), Baseline + MS + Ref, + MS, + MS + KP, + MS + KP + GC, and "
     "the\n"
@@ -116,7 +116,8 @@ int RunAblation(int argc, char** argv) {
   out << "# Ablation on " << fs::path(path).filename().string() << " (" << sequence.size()
       << " frames, " << sequence.frames[0].camera.width << "x" << sequence.frames[0].camera.height
       << ", " << device << ")\n\n"
-      << "Written by `urbanmvs ablation`. Ground truth: each frame's own LiDAR scan (BASELINES.md "
+      << "Written by `urbanmvs ablation`. Ground truth: each frame's own LiDAR scan "
+         "(docs/PROTOCOL.md "
          "protocol);\n"
       << "KP = keypoint seeds from " << kp.path << ".\n\n"
       << table.str();

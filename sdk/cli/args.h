@@ -1,5 +1,6 @@
-// A small flag parser shared by the subcommands: positional arguments plus --name VALUE / --name=VALUE flags
-// and boolean --switches. Unknown flags are errors, so typos never pass silently.
+// A small flag parser shared by the subcommands: positional arguments plus --name VALUE /
+// --name=VALUE flags and boolean --switches. Unknown flags are errors, so typos never pass
+// silently.
 #pragma once
 
 #include <map>
@@ -28,7 +29,8 @@ class Args {
   std::string Get(const std::string& name, const std::string& fallback = "") const;
   int GetInt(const std::string& name, int fallback) const;
   double GetDouble(const std::string& name, double fallback) const;
-  // "A:B" (inclusive), "A:" (to the end), "A" (one frame). Returns {first, last}; last = -1 for "to the end".
+  // "A:B" (inclusive), "A:" (to the end), "A" (one frame). Returns {first, last}; last = -1 for "to
+  // the end".
   std::pair<int, int> GetRange(const std::string& name, std::pair<int, int> fallback) const;
 
  private:

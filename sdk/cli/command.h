@@ -1,6 +1,6 @@
-// The CLI's command table: each subcommand is a Run function taking its own arguments (argv[0] is the
-// subcommand's name). Commands parse flags, load a config into Options, Check() them and call the library;
-// they hold no algorithms.
+// The CLI's command table: each subcommand is a Run function taking its own arguments (argv[0] is
+// the subcommand's name). Commands parse flags, load a config into Options, Check() them and call
+// the library; they hold no algorithms.
 #pragma once
 
 #include <string>

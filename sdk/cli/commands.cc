@@ -25,7 +25,7 @@ const std::vector<Command>& Commands() {
       {"info", "frames, intrinsics, baselines and LiDAR coverage of a dataset", RunInfo},
       {"simulate", "render the synthetic street with exact ground truth (KITTI layout)",
        RunSimulate},
-      {"eval", "depth metrics of predicted depth maps against ground truth (BASELINES.md)",
+      {"eval", "depth metrics of predicted depth maps against ground truth (docs/PROTOCOL.md)",
        RunEval},
       {"reconstruct",
        "dense 3D map: seeds, PatchMatch, refiner, fusion, tiles (default: synthetic street)",

@@ -1,5 +1,5 @@
-// urbanmvs eval PRED GT: depth metrics of predicted depth maps against ground truth (BASELINES.md
-// protocol).
+// urbanmvs eval PRED GT: depth metrics of predicted depth maps against ground truth
+// (docs/PROTOCOL.md protocol).
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -19,7 +19,7 @@ constexpr const char* kUsage =
     R"(usage: urbanmvs eval PRED GT [--json OUT.json] [--max-depth 80] [--min-depth 0.001]
                      [--preview DIR]
 
-Depth metrics of predictions against ground truth, the protocol of BASELINES.md: both clamped to
+Depth metrics of predictions against ground truth, the protocol of docs/PROTOCOL.md: both clamped to
 [min-depth, max-depth] metres, errors over the ground-truth pixels that have a prediction (compl = that
 fraction), averaged per frame, then over frames.
 

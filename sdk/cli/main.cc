@@ -10,7 +10,8 @@
 namespace {
 
 void PrintUsage() {
-  std::cout << "usage: urbanmvs COMMAND [ARGS] (urbanmvs COMMAND --help for details)\n\ncommands:\n";
+  std::cout
+      << "usage: urbanmvs COMMAND [ARGS] (urbanmvs COMMAND --help for details)\n\ncommands:\n";
   for (const auto& c : urbanmvs::cli::Commands()) {
     std::cout << "  " << c.name << std::string(16 - std::min<size_t>(15, std::strlen(c.name)), ' ')
               << c.summary << "\n";

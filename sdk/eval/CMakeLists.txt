@@ -1,4 +1,4 @@
-# Evaluation: depth metrics (BASELINES.md protocol), LiDAR ground truth, seed/eval scan splits, previews and
+# Evaluation: depth metrics (protocol of docs/PROTOCOL.md), LiDAR ground truth, seed/eval scan splits, previews and
 # reports. Sits on core and io; nothing below the CLI and the benchmarks depends on it.
 urbanmvs_add_library(eval
   SOURCES

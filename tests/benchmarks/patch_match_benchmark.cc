@@ -1,5 +1,5 @@
 // PatchMatch on a KITTI recording (odometry 04 unless --sequence names another folder under --data,
-// odometry or raw) under the BASELINES.md protocol: the full schedule (or any
+// odometry or raw) under the protocol of docs/PROTOCOL.md: the full schedule (or any
 // configured subset) over a range of frames, timed per stage, scored against the frames' own LiDAR
 // (dense and mv-filtered). Prints a table and writes JSON.
 //
@@ -155,7 +155,7 @@ int Run(int argc, char** argv) {
   std::vector<DepthNormalMaps> maps = pm.Run(seq);
   const mvs::PatchMatchStats& st = pm.stats();
 
-  // Quality: BASELINES.md protocol (sources: the 4 temporal neighbours).
+  // Quality: protocol of docs/PROTOCOL.md (sources: the 4 temporal neighbours).
   std::vector<Pose> poses;
   for (const Frame& f : seq.frames) poses.push_back(f.T_world_camera);
   mvs::PatchMatchOptions protocol = options;
@@ -246,7 +246,7 @@ int Run(int argc, char** argv) {
   std::printf("%-14s %10.2f   (wall clock of the run / frames)\n", "per frame", wall_ms);
   std::printf("%-14s %10.2f   (median over frames of the frame's own stage times)\n",
               "frame median", median_ms);
-  std::printf("\nquality (BASELINES.md protocol, %d frames)\n%s\n", seq.size(), "dense:");
+  std::printf("\nquality (protocol of docs/PROTOCOL.md, %d frames)\n%s\n", seq.size(), "dense:");
   std::printf("%s", eval::FormatMetricsTable(dense).c_str());
   std::printf("mv-filtered (>= 2 of 4 sources, reprojection < 2 px, relative depth < 0.01):\n%s",
               eval::FormatMetricsTable(filtered).c_str());

@@ -2,7 +2,7 @@
 // configured schedule and refiner, seed_fallback_cost forced to 0 so the maps are PatchMatch's own)
 // scored as it is, as the seeds alone, as the provider's fallback alone, and with
 // mvs::ApplySeedFallback at a grid of settings, some with the multi-view consistency of
-// PatchMatch's depth (>= k of the 4 temporal neighbours agree, BASELINES.md's mv-filter) as a
+// PatchMatch's depth (>= k of the 4 temporal neighbours agree, docs/PROTOCOL.md's mv-filter) as a
 // further condition for a reliable pixel. Prints a table and writes JSON.
 //
 //   seed_fallback_benchmark DATASET [--config FILE] [--backend cpu|cuda] [--frames A:B]

@@ -1,7 +1,7 @@
 // PatchMatch without seeds on the city drive (KITTI raw 2011_09_26 drive 0013) on the CPU at a
-// quarter of the resolution, under the BASELINES.md protocol: the road plane from the rig (the
-// ground hypothesis and the floor below it, configs/kitti.yaml) against the same run without it.
-// Frames 8-19 are reconstructed and 10-17 scored (every scored frame has its protocol sources).
+// quarter of the resolution, under the protocol of docs/PROTOCOL.md: the road plane from the rig
+// (the ground hypothesis and the floor below it, configs/kitti.yaml) against the same run without
+// it. Frames 8-19 are reconstructed and 10-17 scored (every scored frame has its protocol sources).
 // A car drives ahead of the recording car at its speed in these frames: without parallax it
 // matches best at the far end of the range, which below the horizon is underground.
 #include <cstdio>

@@ -1,7 +1,7 @@
-// The CUDA backend against the CPU reference: with the same counter-based random numbers both backends run
-// the same per-pixel code. With exact arithmetic at least 99% of the pixels of a small street agree within
-// 0.5% depth; the default (fast) kernels must give the same quality against ground truth. Skipped without a
-// GPU.
+// The CUDA backend against the CPU reference: with the same counter-based random numbers both
+// backends run the same per-pixel code. With exact arithmetic at least 99% of the pixels of a small
+// street agree within 0.5% depth; the default (fast) kernels must give the same quality against
+// ground truth. Skipped without a GPU.
 #include <cmath>
 #include <cstdio>
 
@@ -16,7 +16,7 @@ namespace urbanmvs {
 namespace {
 
 struct Agreement {
-  double within = 0;   // fraction of pixels (valid in either) within the tolerance
+  double within = 0;  // fraction of pixels (valid in either) within the tolerance
   double valid = 0;
 };
 
@@ -82,8 +82,8 @@ double MeanAbsRel(const std::vector<DepthNormalMaps>& maps, const sim::Synthetic
   return sum / n;
 }
 
-// The default kernels (texture interpolation, fused multiply-add) are not bit-identical, but they must be as
-// accurate as the CPU reference.
+// The default kernels (texture interpolation, fused multiply-add) are not bit-identical, but they
+// must be as accurate as the CPU reference.
 TEST(PatchMatchCudaFast, SameQualityAsTheCpuReference) {
   if (gpu::DeviceCount() == 0) GTEST_SKIP() << "no CUDA device: " << gpu::DeviceDescription(0);
   sim::SyntheticStreetOptions so;
@@ -103,7 +103,8 @@ TEST(PatchMatchCudaFast, SameQualityAsTheCpuReference) {
     mvs::PatchMatch pm(o);
     error[b] = MeanAbsRel(pm.Run(street.sequence), street);
   }
-  std::printf("mean relative error against ground truth: cpu %.4f, cuda %.4f\n", error[0], error[1]);
+  std::printf("mean relative error against ground truth: cpu %.4f, cuda %.4f\n", error[0],
+              error[1]);
   EXPECT_LE(error[1], 1.1 * error[0] + 0.005);
 }
 

@@ -1,4 +1,4 @@
-// PatchMatch on real KITTI odometry 04 on the CPU at half resolution, under the BASELINES.md
+// PatchMatch on real KITTI odometry 04 on the CPU at half resolution, under the docs/PROTOCOL.md
 // protocol: frames 10-14 scored against their own LiDAR (occlusion-filtered), dense and after the
 // multi-view consistency filter. Frames 8-16 are reconstructed so that every scored frame has its
 // protocol sources i-2 .. i+2. The KITTI configuration includes the paper's Ref stage (the global

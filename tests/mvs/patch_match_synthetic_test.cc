@@ -1,8 +1,8 @@
-// PatchMatch on the synthetic street against exact ground truth, stage by stage (ALGORITHM.md's
-// schedule): photometric only, + planar priors, + geometric consistency, + multi-scale, +
-// depth-normal consistency, + the ground hypothesis. Every number is the mean over three streets
-// (street seed and PatchMatch seed both varied), evaluated on the inner frames (the first and last
-// frames see the road only in one direction).
+// PatchMatch on the synthetic street against exact ground truth, stage by stage
+// (../shared/reference/ALGORITHM.md's schedule): photometric only, + planar priors, + geometric
+// consistency, + multi-scale, + depth-normal consistency, + the ground hypothesis. Every number is
+// the mean over three streets (street seed and PatchMatch seed both varied), evaluated on the inner
+// frames (the first and last frames see the road only in one direction).
 #include <cmath>
 #include <cstdio>
 #include <map>

@@ -13,10 +13,14 @@ std::function<void(LogLevel, const std::string&)> g_sink;
 
 const char* Prefix(LogLevel level) {
   switch (level) {
-    case LogLevel::kDebug: return "[urbanmvs] debug: ";
-    case LogLevel::kWarning: return "[urbanmvs] warning: ";
-    case LogLevel::kError: return "[urbanmvs] error: ";
-    default: return "[urbanmvs] ";
+    case LogLevel::kDebug:
+      return "[urbanmvs] debug: ";
+    case LogLevel::kWarning:
+      return "[urbanmvs] warning: ";
+    case LogLevel::kError:
+      return "[urbanmvs] error: ";
+    default:
+      return "[urbanmvs] ";
   }
 }
 

@@ -31,7 +31,8 @@ SeedMap SeedMap::Allocate(int width, int height) {
 }
 
 void PointCloud::Append(const PointCloud& other) {
-  // A cloud that had an attribute keeps it (missing values are zero); an empty cloud takes the other's layout.
+  // A cloud that had an attribute keeps it (missing values are zero); an empty cloud takes the
+  // other's layout.
   const bool keep_normals = HasNormals() || (empty() && other.HasNormals());
   const bool keep_colors = HasColors() || (empty() && other.HasColors());
   points.insert(points.end(), other.points.begin(), other.points.end());

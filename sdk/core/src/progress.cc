@@ -50,8 +50,8 @@ void Progress::Print(bool final) {
     std::snprintf(line, sizeof(line), "%s: %d %s in %.1f s (%.2f %s/s)", label_.c_str(), done_,
                   unit_.c_str(), t, rate, unit_.c_str());
   } else {
-    std::snprintf(line, sizeof(line), "%s [%s] %d/%d %s, %.2f %s/s, ETA %.0f s", label_.c_str(), bar,
-                  done_, total_, unit_.c_str(), rate, unit_.c_str(), eta);
+    std::snprintf(line, sizeof(line), "%s [%s] %d/%d %s, %.2f %s/s, ETA %.0f s", label_.c_str(),
+                  bar, done_, total_, unit_.c_str(), rate, unit_.c_str(), eta);
   }
   if (tty_ && !final) {
     std::fprintf(stderr, "\r%s\033[K", line);

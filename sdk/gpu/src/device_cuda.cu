@@ -41,8 +41,9 @@ void RequireCudaDevice() {
   const cudaError_t e = cudaGetDeviceCount(&n);
   if (e != cudaSuccess || n == 0) {
     cudaGetLastError();
-    throw UnsupportedError(std::string("the CUDA backend was requested but no CUDA device is usable: ") +
-                           (e != cudaSuccess ? cudaGetErrorString(e) : "no device"));
+    throw UnsupportedError(
+        std::string("the CUDA backend was requested but no CUDA device is usable: ") +
+        (e != cudaSuccess ? cudaGetErrorString(e) : "no device"));
   }
 }
 

@@ -1,4 +1,5 @@
-// CreateCudaBackend() of a build without CUDA: the CUDA backend was asked for but cannot exist here.
+// CreateCudaBackend() of a build without CUDA: the CUDA backend was asked for but cannot exist
+// here.
 #include "backend.h"
 #include "urbanmvs/gpu/device.h"
 

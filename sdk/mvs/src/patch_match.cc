@@ -24,7 +24,7 @@ using internal::LevelTask;
 using internal::Stage;
 
 constexpr float kDegToRad = 3.14159265358979f / 180.f;
-// The seed fallback's multi-view check: fusion's and BASELINES.md's mv-filter thresholds.
+// The seed fallback's multi-view check: fusion's and docs/PROTOCOL.md's mv-filter thresholds.
 constexpr float kFallbackReprojection = 2.f;  // pixels
 constexpr float kFallbackRelativeDepth = 0.01f;
 

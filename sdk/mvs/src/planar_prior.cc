@@ -15,7 +15,8 @@ std::vector<impl::Plane> RasterizePlanarPriors(const std::vector<impl::SupportPo
   if (points.size() < 3) return priors;
   std::vector<Eigen::Vector2f> pixels;
   pixels.reserve(points.size());
-  for (const auto& p : points) pixels.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  for (const auto& p : points)
+    pixels.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
   const auto triangles = DelaunayTriangulation(pixels);
 
   for (const auto& t : triangles) {
@@ -41,11 +42,13 @@ std::vector<impl::Plane> RasterizePlanarPriors(const std::vector<impl::SupportPo
     const int x0 = std::max(0, static_cast<int>(std::floor(std::min({u[0], u[1], u[2]}))));
     const int x1 = std::min(K.width - 1, static_cast<int>(std::ceil(std::max({u[0], u[1], u[2]}))));
     const int y0 = std::max(0, static_cast<int>(std::floor(std::min({v[0], v[1], v[2]}))));
-    const int y1 = std::min(K.height - 1, static_cast<int>(std::ceil(std::max({v[0], v[1], v[2]}))));
+    const int y1 =
+        std::min(K.height - 1, static_cast<int>(std::ceil(std::max({v[0], v[1], v[2]}))));
     const float inv_area = 1.f / area;
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        // Barycentric coordinates of the pixel centre; a small tolerance closes the seams between triangles.
+        // Barycentric coordinates of the pixel centre; a small tolerance closes the seams between
+        // triangles.
         const float b0 = ((u[1] - x) * (v[2] - y) - (u[2] - x) * (v[1] - y)) * inv_area;
         const float b1 = ((u[2] - x) * (v[0] - y) - (u[0] - x) * (v[2] - y)) * inv_area;
         const float b2 = 1.f - b0 - b1;

@@ -8,8 +8,8 @@
 
 namespace urbanmvs::mvs::internal {
 
-// Per-pixel prior planes (row-major, K.width * K.height; depth 0 = no prior). Triangles whose plane is seen
-// edge-on, or whose plane leaves [min_depth, max_depth] at a pixel, give no prior there.
+// Per-pixel prior planes (row-major, K.width * K.height; depth 0 = no prior). Triangles whose plane
+// is seen edge-on, or whose plane leaves [min_depth, max_depth] at a pixel, give no prior there.
 std::vector<impl::Plane> RasterizePlanarPriors(const std::vector<impl::SupportPoint>& points,
                                                const hd::Intrinsics& K, float min_depth,
                                                float max_depth);

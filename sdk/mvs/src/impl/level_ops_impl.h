@@ -1,6 +1,6 @@
 // Per-pixel operations between the PatchMatch passes of a pyramid level, shared by both backends:
-// initialization, joint bilateral upsampling from the coarser level (ACMM), the detail restorer, support
-// points for the planar priors, and the conversion of hypotheses to output maps.
+// initialization, joint bilateral upsampling from the coarser level (ACMM), the detail restorer,
+// support points for the planar priors, and the conversion of hypotheses to output maps.
 #pragma once
 
 #include "impl/patch_match_impl.h"
@@ -16,7 +16,8 @@ struct SeedView {
 };
 
 // Initial hypothesis of pixel (x, y): the (perturbed) seed if there is one, else random.
-UMVS_HD void InitializePixel(const FrameView& f, const SeedView& seeds, int x, int y, uint32_t step) {
+UMVS_HD void InitializePixel(const FrameView& f, const SeedView& seeds, int x, int y,
+                             uint32_t step) {
   const int idx = y * f.K0.width + x;
   const float d = seeds.depth != nullptr ? seeds.depth[idx] : 0.f;
   if (d > 0.f) {
@@ -27,12 +28,13 @@ UMVS_HD void InitializePixel(const FrameView& f, const SeedView& seeds, int x, i
   }
 }
 
-// Joint bilateral upsampling of plane hypotheses (ACMM): the fine pixel (x, y) averages the planes of the
-// coarse pixels around its position, each evaluated along the fine pixel's ray, weighted by spatial distance
-// (coarse pixels) and by the fine image's intensity difference between (x, y) and the coarse pixel's centre.
+// Joint bilateral upsampling of plane hypotheses (ACMM): the fine pixel (x, y) averages the planes
+// of the coarse pixels around its position, each evaluated along the fine pixel's ray, weighted by
+// spatial distance (coarse pixels) and by the fine image's intensity difference between (x, y) and
+// the coarse pixel's centre.
 struct UpsampleParams {
   const Plane* coarse = nullptr;
-  Intrinsics Kc;           // coarse level
+  Intrinsics Kc;               // coarse level
   float sigma_spatial = 0.5f;  // coarse pixels
   float sigma_range = 25.5f;   // intensity 0..255
   int radius = 2;              // coarse pixels
@@ -64,7 +66,8 @@ UMVS_HD Plane UpsamplePixel(const FrameView& fine, const UpsampleParams& up, int
       const Vec3f n = NormalOf(pq);
       const Vec3f ray_q = hd::PixelRay(up.Kc, static_cast<float>(qx), static_cast<float>(qy));
       float d = PlaneDepthAt(n, pq.depth, ray_q, ray_p);
-      // A plane seen at a grazing angle can put the fine pixel far away: keep the coarse depth then.
+      // A plane seen at a grazing angle can put the fine pixel far away: keep the coarse depth
+      // then.
       if (!(d > 0.f) || d > 2.f * pq.depth || d < 0.5f * pq.depth) d = pq.depth;
       sw += w;
       sd += w * d;
@@ -81,8 +84,9 @@ UMVS_HD Plane UpsamplePixel(const FrameView& fine, const UpsampleParams& up, int
   return MakePlane(n, sd / sw);
 }
 
-// ACMM's detail restorer: the fine level keeps its new hypothesis only where it lowered the photometric
-// cost by `margin` below the upsampled hypothesis' cost; elsewhere the coarse solution is restored.
+// ACMM's detail restorer: the fine level keeps its new hypothesis only where it lowered the
+// photometric cost by `margin` below the upsampled hypothesis' cost; elsewhere the coarse solution
+// is restored.
 UMVS_HD void RestoreDetail(const FrameView& f, const Plane* upsampled, const float* upsampled_cost,
                            float margin, int idx) {
   if (!(f.costs[idx] < upsampled_cost[idx] - margin)) {
@@ -91,7 +95,8 @@ UMVS_HD void RestoreDetail(const FrameView& f, const Plane* upsampled, const flo
   }
 }
 
-// A support point of the planar priors: the lowest-cost pixel of a cell, if its cost is below threshold.
+// A support point of the planar priors: the lowest-cost pixel of a cell, if its cost is below
+// threshold.
 struct SupportPoint {
   int x, y;
   float depth;

@@ -1,6 +1,6 @@
 // The per-pixel math of PatchMatch MVS, shared by the CPU backend (loops in cpu/) and the CUDA
-// kernels (cuda/). One copy: every formula of ALGORITHM.md ("PatchMatch core", "planar priors",
-// "geometric consistency", "depth-normal consistency") lives here and only here.
+// kernels (cuda/). One copy: every formula of ../shared/reference/ALGORITHM.md ("PatchMatch core",
+// "planar priors", "geometric consistency", "depth-normal consistency") lives here and only here.
 //
 // clang-format off
 // Memory layout (both backends): one frame at one pyramid level, row-major arrays of width * height:
@@ -46,7 +46,8 @@ struct Plane {
 UMVS_HD Vec3f NormalOf(const Plane& p) { return {p.nx, p.ny, p.nz}; }
 UMVS_HD Plane MakePlane(Vec3f n, float depth) { return {n.x, n.y, n.z, depth}; }
 
-// Constants of the cost and of view selection (PatchMatchOptions, ALGORITHM.md defaults).
+// Constants of the cost and of view selection (PatchMatchOptions, ../shared/reference/ALGORITHM.md
+// defaults).
 struct CostParams {
   float sigma_spatial = 5.f;    // bilateral weight, pixels
   float sigma_color = 3.f;      // bilateral weight, intensity (0..255)
@@ -318,9 +319,9 @@ UMVS_HD float ReprojectionTerm(const FrameView& f, const SourceView& s, int x, i
   return e < 0.f ? tau : fminf(e, tau);
 }
 
-// Fusion's multi-view check of the pixel's current depth (BASELINES.md's mv-filter): the number of
-// source views whose published depth maps the pixel back within max_reprojection pixels at a depth
-// within max_relative_depth of its own. 0 where the pixel has no depth.
+// Fusion's multi-view check of the pixel's current depth (docs/PROTOCOL.md's mv-filter): the number
+// of source views whose published depth maps the pixel back within max_reprojection pixels at a
+// depth within max_relative_depth of its own. 0 where the pixel has no depth.
 UMVS_HD int ConsistentViews(const FrameView& f, int x, int y, float max_reprojection,
                             float max_relative_depth) {
   const float d = f.planes[y * f.K0.width + x].depth;

@@ -1,5 +1,5 @@
 // Seed-only baselines: the depth a sensor gives without any image, the bar a seeded reconstruction
-// has to clear (BASELINES.md, "LiDAR seeds against the LiDAR alone").
+// has to clear (../shared/reference/BASELINES.md, "LiDAR seeds against the LiDAR alone").
 #pragma once
 
 #include "urbanmvs/core/camera.h"

@@ -57,11 +57,11 @@ struct SeedStudyOptions {
   // Frames at each end of the sequence that are reconstructed (they serve as sources) but not
   // scored, >= 0. With forward motion the first frame's near road is seen by none of its sources
   // (they are all ahead), so short windows are best scored without their ends. 0 scores every frame
-  // (BASELINES.md).
+  // (docs/PROTOCOL.md).
   int unscored_edge_frames = 0;
   // Called for every scored frame of every PatchMatch run, from PatchMatch's result callback.
   std::function<void(const SeedStudyFrame&)> on_frame;
-  // The ground-truth protocol (BASELINES.md). occlusion_window 0 = ScaledOcclusionWindow(fx) of
+  // The ground-truth protocol (docs/PROTOCOL.md). occlusion_window 0 = ScaledOcclusionWindow(fx) of
   // each frame's camera: 7 pixels at KITTI's full resolution, 3 at half resolution (the same
   // angle).
   eval::LidarDepthOptions ground_truth = [] {

@@ -1,5 +1,6 @@
-// Pinhole camera of a rectified/undistorted image. Pixel centres are at integer coordinates: the centre of the
-// top-left pixel is (0, 0). Depth everywhere in UrbanMVS is z-depth along the optical axis.
+// Pinhole camera of a rectified/undistorted image. Pixel centres are at integer coordinates: the
+// centre of the top-left pixel is (0, 0). Depth everywhere in UrbanMVS is z-depth along the optical
+// axis.
 #pragma once
 
 #include <string>
@@ -25,7 +26,8 @@ struct PinholeCamera {
   bool InImage(double u, double v) const {
     return u >= -0.5 && v >= -0.5 && u < width - 0.5 && v < height - 0.5;
   }
-  // The camera of an image resized to new_width x new_height by block averaging (pixel-centre aware).
+  // The camera of an image resized to new_width x new_height by block averaging (pixel-centre
+  // aware).
   PinholeCamera Resized(int new_width, int new_height) const;
   // The camera of Downsample2x() of an image of this camera.
   PinholeCamera Downsampled() const { return Resized(width / 2, height / 2); }

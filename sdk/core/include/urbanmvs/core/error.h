@@ -1,6 +1,6 @@
-// The one error type for bad input: a file that is missing, truncated or corrupt, a NaN pose, an empty scan,
-// a config key that does not exist. The message always names the source (usually a path) and the problem, so
-// the CLI can print it as one line: "<source>: <problem>".
+// The one error type for bad input: a file that is missing, truncated or corrupt, a NaN pose, an
+// empty scan, a config key that does not exist. The message always names the source (usually a
+// path) and the problem, so the CLI can print it as one line: "<source>: <problem>".
 #pragma once
 
 #include <stdexcept>
@@ -25,8 +25,8 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
-// Thrown when a stage is asked for something this build cannot do (e.g. the CUDA backend in a build without
-// CUDA, or on a machine without a GPU).
+// Thrown when a stage is asked for something this build cannot do (e.g. the CUDA backend in a build
+// without CUDA, or on a machine without a GPU).
 class UnsupportedError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

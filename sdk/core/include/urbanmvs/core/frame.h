@@ -1,5 +1,6 @@
-// A frame of a sequence: one camera image with its intrinsics, world pose and optional mask, plus the sensor
-// data recorded with it. The world frame is arbitrary but shared by all frames of a sequence.
+// A frame of a sequence: one camera image with its intrinsics, world pose and optional mask, plus
+// the sensor data recorded with it. The world frame is arbitrary but shared by all frames of a
+// sequence.
 #pragma once
 
 #include <string>
@@ -20,13 +21,14 @@ struct LidarScan {
 };
 
 struct Frame {
-  int index = 0;          // position in the recording (file number)
-  std::string name;       // image file name, e.g. "000042.png"
-  double timestamp = 0;   // seconds
+  int index = 0;         // position in the recording (file number)
+  std::string name;      // image file name, e.g. "000042.png"
+  double timestamp = 0;  // seconds
   PinholeCamera camera;
   Pose T_world_camera = Pose::Identity();
-  ImageU8 image;          // grey (1 channel) or RGB (3 channels)
-  // Optional, same size as image; COLMAP's convention: 0 = ignore this pixel (dynamic object, sky), else use.
+  ImageU8 image;  // grey (1 channel) or RGB (3 channels)
+  // Optional, same size as image; COLMAP's convention: 0 = ignore this pixel (dynamic object, sky),
+  // else use.
   ImageU8 mask;
 
   bool HasMask() const { return !mask.empty(); }

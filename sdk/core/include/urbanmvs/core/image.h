@@ -1,5 +1,5 @@
-// Dense images and per-pixel maps. Row-major, channels interleaved (pixel (x, y), channel c lives at
-// data[(y * width + x) * channels + c]). Pixel centres are at integer coordinates.
+// Dense images and per-pixel maps. Row-major, channels interleaved (pixel (x, y), channel c lives
+// at data[(y * width + x) * channels + c]). Pixel centres are at integer coordinates.
 #pragma once
 
 #include <cstddef>
@@ -68,8 +68,8 @@ using ImageF = Image<float>;
 ImageU8 ToGrey(const ImageU8& image);
 ImageF ToFloat(const ImageU8& grey);
 
-// Halves an image by averaging 2x2 blocks (odd trailing rows/columns are dropped), the pyramid used by the
-// multi-scale schedule. A camera matching the result is PinholeCamera::Downsampled().
+// Halves an image by averaging 2x2 blocks (odd trailing rows/columns are dropped), the pyramid used
+// by the multi-scale schedule. A camera matching the result is PinholeCamera::Downsampled().
 ImageU8 Downsample2x(const ImageU8& image);
 ImageF Downsample2x(const ImageF& image);
 

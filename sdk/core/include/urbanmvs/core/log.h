@@ -1,5 +1,5 @@
-// Minimal leveled logging to stderr. Library code reports progress and warnings through here (never exits).
-// Applications set the threshold (e.g. the CLI's --quiet) or redirect the sink.
+// Minimal leveled logging to stderr. Library code reports progress and warnings through here (never
+// exits). Applications set the threshold (e.g. the CLI's --quiet) or redirect the sink.
 #pragma once
 
 #include <functional>
@@ -12,7 +12,8 @@ enum class LogLevel { kDebug = 0, kInfo = 1, kWarning = 2, kError = 3, kSilent =
 
 void SetLogLevel(LogLevel level);
 LogLevel GetLogLevel();
-// Replaces the sink (default: stderr with a "[urbanmvs] " prefix). Pass nullptr to restore the default.
+// Replaces the sink (default: stderr with a "[urbanmvs] " prefix). Pass nullptr to restore the
+// default.
 void SetLogSink(std::function<void(LogLevel, const std::string&)> sink);
 void Log(LogLevel level, const std::string& message);
 

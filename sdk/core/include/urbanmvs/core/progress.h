@@ -1,5 +1,5 @@
-// Progress of a long run: "<label> [#####.....] 12/51 frames, 3.1 frames/s, ETA 12 s", rewritten in place on
-// a terminal and printed every few seconds otherwise (logs of batch jobs stay readable).
+// Progress of a long run: "<label> [#####.....] 12/51 frames, 3.1 frames/s, ETA 12 s", rewritten in
+// place on a terminal and printed every few seconds otherwise (logs of batch jobs stay readable).
 #pragma once
 
 #include <chrono>

@@ -8,10 +8,10 @@
 namespace urbanmvs {
 
 struct DepthSample {
-  float u = 0;           // pixel column
-  float v = 0;           // pixel row
-  float depth = 0;       // z-depth, metres
-  float confidence = 1;  // in [0, 1]
+  float u = 0;                                       // pixel column
+  float v = 0;                                       // pixel row
+  float depth = 0;                                   // z-depth, metres
+  float confidence = 1;                              // in [0, 1]
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // camera frame; zero = unknown
 };
 

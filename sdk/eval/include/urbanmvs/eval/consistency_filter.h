@@ -1,7 +1,7 @@
 // The multi-view consistency check of fusion applied to depth maps: a pixel is kept if, in at least
 // min_views of its source views, the forward-backward reprojection error is below max_reprojection
 // pixels and the depth of the source's point, seen from the reference, differs by less than
-// max_relative_depth. This is BASELINES.md's "mv-filtered" protocol.
+// max_relative_depth. This is docs/PROTOCOL.md's "mv-filtered" protocol.
 #pragma once
 
 #include <string>

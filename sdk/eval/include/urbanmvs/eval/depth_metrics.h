@@ -1,4 +1,4 @@
-// Depth error metrics of one image (Eigen et al., NIPS 2014), the protocol of BASELINES.md:
+// Depth error metrics of one image (Eigen et al., NIPS 2014), the protocol of docs/PROTOCOL.md:
 // predictions and ground truth are clamped to [min_depth, max_depth] metres, and the errors are
 // taken over the ground-truth pixels that also have a prediction. Because MVS leaves holes, the
 // fraction of ground-truth pixels that have a prediction (completeness) is reported with every set

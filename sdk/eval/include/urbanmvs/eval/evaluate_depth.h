@@ -5,8 +5,8 @@
 // frame name, the part of the file name before its first '.' ("000010.png" and
 // "000010.png.geometric.bin" are both frame "000010"). GT may also be a KITTI odometry folder
 // (calib.txt + velodyne/): the ground truth of each predicted frame is then made from that frame's
-// Velodyne scan with GroundTruthFromLidar, the protocol of BASELINES.md; frame names must be frame
-// numbers.
+// Velodyne scan with GroundTruthFromLidar, the protocol of docs/PROTOCOL.md; frame names must be
+// frame numbers.
 #pragma once
 
 #include <functional>
@@ -46,7 +46,7 @@ struct DepthEvalOptions {
   EvalOptions metrics;      // clamping of the metrics
   LidarDepthOptions lidar;  // ground truth from a KITTI folder's scans
   int kitti_camera =
-      2;  // the KITTI camera the predictions belong to, 0..3 (BASELINES.md: camera 2)
+      2;  // the KITTI camera the predictions belong to, 0..3 (docs/PROTOCOL.md: camera 2)
 
   bool Check(std::string* error) const;
 };

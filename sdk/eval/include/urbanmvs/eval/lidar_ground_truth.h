@@ -1,10 +1,10 @@
-// Ground-truth depth from a LiDAR scan, the protocol of BASELINES.md: project the frame's own scan
-// into the camera, keep the nearest point per pixel with z-depth in (min_depth, max_depth], then
-// drop the points that the LiDAR saw but the camera cannot. The LiDAR sits above (and, on KITTI,
-// behind) the camera, so it sees the ground behind a pole or a car that occludes it in the image;
-// such background points land next to the foreground points of the occluder. The occlusion filter
-// drops a point when some point of its window is clearly nearer: an erosion of the sparse depth
-// image (min filter) followed by a ratio test.
+// Ground-truth depth from a LiDAR scan, the protocol of docs/PROTOCOL.md: project the frame's own
+// scan into the camera, keep the nearest point per pixel with z-depth in (min_depth, max_depth],
+// then drop the points that the LiDAR saw but the camera cannot. The LiDAR sits above (and, on
+// KITTI, behind) the camera, so it sees the ground behind a pole or a car that occludes it in the
+// image; such background points land next to the foreground points of the occluder. The occlusion
+// filter drops a point when some point of its window is clearly nearer: an erosion of the sparse
+// depth image (min filter) followed by a ratio test.
 #pragma once
 
 #include <cstddef>
@@ -61,7 +61,7 @@ ImageF OcclusionFilter(const ImageF& depth, int window = 7, double ratio = 0.9,
 // >= 3 (3 at half resolution).
 int ScaledOcclusionWindow(double fx);
 
-// ProjectLidarDepth followed by OcclusionFilter: the ground truth of BASELINES.md.
+// ProjectLidarDepth followed by OcclusionFilter: the ground truth of docs/PROTOCOL.md.
 ImageF GroundTruthFromLidar(const LidarScan& scan, const Pose& T_camera_lidar,
                             const PinholeCamera& camera, const LidarDepthOptions& options = {},
                             LidarDepthStats* stats = nullptr);

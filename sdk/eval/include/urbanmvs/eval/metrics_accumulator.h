@@ -1,4 +1,4 @@
-// Averages depth metrics the way BASELINES.md does: per image first (ComputeDepthMetrics), then
+// Averages depth metrics the way docs/PROTOCOL.md does: per image first (ComputeDepthMetrics), then
 // over images, so every frame weighs the same whatever its number of ground-truth pixels.
 #pragma once
 

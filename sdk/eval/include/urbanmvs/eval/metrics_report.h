@@ -1,6 +1,6 @@
 // Reports of an evaluation: a JSON file for scripts and plots, and a text table for people. Both
-// list the columns in BASELINES.md's order: compl, AbsRel, SqRel, RMSE, RMSE log, d<1.25, d<1.25^2,
-// d<1.25^3.
+// list the columns in docs/PROTOCOL.md's order: compl, AbsRel, SqRel, RMSE, RMSE log, d<1.25,
+// d<1.25^2, d<1.25^3.
 #pragma once
 
 #include <string>

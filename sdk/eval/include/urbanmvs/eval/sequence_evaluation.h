@@ -1,7 +1,7 @@
-// The BASELINES.md protocol over a sequence: every frame's depth map scored against the frame's own
-// LiDAR scan (GroundTruthFromLidar, occlusion window scaled to the resolution), dense and after the
-// multi-view consistency filter against its source frames. Seeded runs pass eval masks (0 = a seed
-// pixel: not scored).
+// The protocol of docs/PROTOCOL.md over a sequence: every frame's depth map scored against the
+// frame's own LiDAR scan (GroundTruthFromLidar, occlusion window scaled to the resolution), dense
+// and after the multi-view consistency filter against its source frames. Seeded runs pass eval
+// masks (0 = a seed pixel: not scored).
 #pragma once
 
 #include <vector>

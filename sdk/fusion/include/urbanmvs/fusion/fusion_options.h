@@ -1,5 +1,5 @@
-// Options of multi-view fusion (ALGORITHM.md, "Fusion into a point cloud"). Defaults are the
-// paper's parameters; the YAML section `fusion:` mirrors this struct key for key.
+// Options of multi-view fusion (../shared/reference/ALGORITHM.md, "Fusion into a point cloud").
+// Defaults are the paper's parameters; the YAML section `fusion:` mirrors this struct key for key.
 #pragma once
 
 #include <string>

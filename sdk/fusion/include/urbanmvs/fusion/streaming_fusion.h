@@ -1,5 +1,5 @@
 // Multi-view fusion of per-frame depth/normal maps into one point cloud, streamed over a sequence
-// (ALGORITHM.md, "Fusion into a point cloud").
+// (../shared/reference/ALGORITHM.md, "Fusion into a point cloud").
 //
 // Each frame in turn is the reference. A pixel is back-projected and checked against its source
 // views (the frames within FusionOptions::window_radius): it is consistent in a source if the

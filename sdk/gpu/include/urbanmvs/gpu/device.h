@@ -1,6 +1,7 @@
-// What the GPU side of this build can do, without exposing CUDA types. A build without CUDA (or a machine
-// without a GPU) answers "none"; stages that are asked for the CUDA backend call RequireCudaDevice(), which
-// throws UnsupportedError saying why ("built without CUDA", "no CUDA device: <driver message>").
+// What the GPU side of this build can do, without exposing CUDA types. A build without CUDA (or a
+// machine without a GPU) answers "none"; stages that are asked for the CUDA backend call
+// RequireCudaDevice(), which throws UnsupportedError saying why ("built without CUDA", "no CUDA
+// device: <driver message>").
 #pragma once
 
 #include <string>

@@ -1,9 +1,10 @@
-// Elementary functions of the per-pixel code. PatchMatch is chaotic: a one-ulp difference flips a comparison
-// and the flip propagates, so the CPU's libm and CUDA's expf/logf would make the backends diverge. These use
-// only +, -, *, / and sqrt, which IEEE single precision rounds identically everywhere (x86-64 without -mfma
-// never fuses; CUDA kernels built with UMVS_EXACT_ARITHMETIC also get --fmad=false): the CPU and those kernels
-// compute bit-identical results. The default CUDA kernels use the hardware's fast approximations instead.
-// Accuracy: relative error below 2e-7 (Exp, Log) and 2e-7 rad (Acos) over the ranges used.
+// Elementary functions of the per-pixel code. PatchMatch is chaotic: a one-ulp difference flips a
+// comparison and the flip propagates, so the CPU's libm and CUDA's expf/logf would make the
+// backends diverge. These use only +, -, *, / and sqrt, which IEEE single precision rounds
+// identically everywhere (x86-64 without -mfma never fuses; CUDA kernels built with
+// UMVS_EXACT_ARITHMETIC also get --fmad=false): the CPU and those kernels compute bit-identical
+// results. The default CUDA kernels use the hardware's fast approximations instead. Accuracy:
+// relative error below 2e-7 (Exp, Log) and 2e-7 rad (Acos) over the ranges used.
 #pragma once
 
 #include <cstring>
@@ -32,8 +33,8 @@ UMVS_HD uint32_t FloatToBits(float f) {
 #endif
 }
 
-// e^x: x = n ln2 + r with |r| <= ln2 / 2 (Cody-Waite split of ln2), e^r by its Taylor polynomial of degree 7,
-// times 2^n built from the exponent bits. 0 below -87 (denormals are not needed here).
+// e^x: x = n ln2 + r with |r| <= ln2 / 2 (Cody-Waite split of ln2), e^r by its Taylor polynomial of
+// degree 7, times 2^n built from the exponent bits. 0 below -87 (denormals are not needed here).
 UMVS_HD float Exp(float x) {
 #if defined(__CUDA_ARCH__) && !defined(UMVS_EXACT_ARITHMETIC)
   return __expf(x);
@@ -78,8 +79,8 @@ UMVS_HD float Log(float x) {
   return static_cast<float>(e) * 0.693147181f + 2.f * s * p;
 }
 
-// arccos x, x clamped to [-1, 1]: Abramowitz & Stegun 4.4.46, sqrt(1 - x) times a degree-7 polynomial on
-// [0, 1] (|error| <= 2e-8), mirrored for x < 0.
+// arccos x, x clamped to [-1, 1]: Abramowitz & Stegun 4.4.46, sqrt(1 - x) times a degree-7
+// polynomial on [0, 1] (|error| <= 2e-8), mirrored for x < 0.
 UMVS_HD float Acos(float x) {
 #if defined(__CUDA_ARCH__) && !defined(UMVS_EXACT_ARITHMETIC)
   return acosf(fminf(1.f, fmaxf(-1.f, x)));

@@ -1,6 +1,6 @@
-// Counter-based random numbers (Philox4x32-10, Salmon et al., SC'11): a pure function of (key, counter), so
-// the CPU and CUDA backends draw identical numbers for the same pixel, iteration and draw, in any order and on
-// any number of threads, and every run is reproducible.
+// Counter-based random numbers (Philox4x32-10, Salmon et al., SC'11): a pure function of (key,
+// counter), so the CPU and CUDA backends draw identical numbers for the same pixel, iteration and
+// draw, in any order and on any number of threads, and every run is reproducible.
 #pragma once
 
 #include "urbanmvs/hd/hd.h"
@@ -45,7 +45,8 @@ UMVS_HD Philox4 Philox4x32(uint32_t k0, uint32_t k1, uint32_t c0, uint32_t c1, u
 // Uniform in [0, 1) from 24 random bits (exactly representable, identical on both backends).
 UMVS_HD float ToUnitFloat(uint32_t x) { return static_cast<float>(x >> 8) * (1.f / 16777216.f); }
 
-// A stream of uniform numbers for one (key, pixel, step): Next() draws 4 at a time from successive counters.
+// A stream of uniform numbers for one (key, pixel, step): Next() draws 4 at a time from successive
+// counters.
 class RandomStream {
  public:
   UMVS_HD RandomStream(uint32_t key0, uint32_t key1, uint32_t pixel, uint32_t step)

@@ -1,15 +1,16 @@
-// Forward-backward reprojection between two depth maps: the check shared by PatchMatch's geometric term,
-// the multi-view consistency filter and fusion.
+// Forward-backward reprojection between two depth maps: the check shared by PatchMatch's geometric
+// term, the multi-view consistency filter and fusion.
 #pragma once
 
 #include "urbanmvs/hd/hd.h"
 
 namespace urbanmvs::hd {
 
-// Forward-backward reprojection error (pixels) of the reference pixel (x, y) at `depth` through source view s,
-// whose own depth map is read at the (rounded) projection. -1 if the projection leaves the source image or
-// finds no depth there. Shared with fusion's and evaluation's multi-view checks.
-// If `back_depth` is given it receives the z-depth, in the reference frame, of the source's point.
+// Forward-backward reprojection error (pixels) of the reference pixel (x, y) at `depth` through
+// source view s, whose own depth map is read at the (rounded) projection. -1 if the projection
+// leaves the source image or finds no depth there. Shared with fusion's and evaluation's multi-view
+// checks. If `back_depth` is given it receives the z-depth, in the reference frame, of the source's
+// point.
 UMVS_HD float ReprojectionError(const Intrinsics& K0, const Intrinsics& Ks, const Rigid& T_src_ref,
                                 const float* src_depth, float x, float y, float depth,
                                 float* back_depth = nullptr) {

@@ -1,6 +1,6 @@
-// Options of the PatchMatch MVS core. Defaults are the paper's parameters (ALGORITHM.md,
-// "Parameters of the paper"); the YAML section `patch_match:` mirrors this struct key for key
-// (configs/default.yaml).
+// Options of the PatchMatch MVS core. Defaults are the paper's parameters
+// (../shared/reference/ALGORITHM.md, "Parameters of the paper"); the YAML section `patch_match:`
+// mirrors this struct key for key (configs/default.yaml).
 #pragma once
 
 #include <cstdint>
@@ -30,7 +30,7 @@ struct PatchMatchOptions {
   bool stereo_source = true;
 
   // --- Search range ----------------------------------------------------------------------------
-  double min_depth = 0.6;   // metres, > 0 (BASELINES.md: 0.6-96 m, ALGORITHM.md's widened 1-80 m)
+  double min_depth = 0.6;   // metres, > 0 (docs/PROTOCOL.md: 0.6-96 m)
   double max_depth = 96.0;  // metres, > min_depth
 
   // --- Schedule (each stage switchable for the paper's ablation) --------------------------------

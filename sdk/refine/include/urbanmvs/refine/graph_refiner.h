@@ -1,6 +1,7 @@
-// The confidence-based global refiner of the paper's `Ref` stage (ALGORITHM.md, "Contribution 3";
-// Rossi, El Gheche, Kuhn, Frossard, "Joint Graph-based Depth Refinement and Normal Estimation",
-// CVPR 2020), run by PatchMatch after each pyramid level through the mvs::LevelRefiner hook:
+// The confidence-based global refiner of the paper's `Ref` stage (../shared/reference/ALGORITHM.md,
+// "Contribution 3"; Rossi, El Gheche, Kuhn, Frossard, "Joint Graph-based Depth Refinement and
+// Normal Estimation", CVPR 2020), run by PatchMatch after each pyramid level through the
+// mvs::LevelRefiner hook:
 //
 //   refine::GraphRefiner refiner(refiner_options);
 //   patch_match.SetRefiner(&refiner);

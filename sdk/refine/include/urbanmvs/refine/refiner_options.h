@@ -1,8 +1,8 @@
 // Options of the confidence-based global refiner (the paper's `Ref` stage: Rossi et al., CVPR 2020,
-// "Joint Graph-based Depth Refinement and Normal Estimation"; ALGORITHM.md, "Contribution 3").
-// Defaults are the reference values (lambda 7.5, gamma 5.5, 9x9 search window, 20 neighbours, 3x3
-// patches, sigma_int 0.07, sigma_spatial 3). The YAML section `refine:` mirrors this struct key for
-// key.
+// "Joint Graph-based Depth Refinement and Normal Estimation"; ../shared/reference/ALGORITHM.md,
+// "Contribution 3"). Defaults are the reference values (lambda 7.5, gamma 5.5, 9x9 search window,
+// 20 neighbours, 3x3 patches, sigma_int 0.07, sigma_spatial 3). The YAML section `refine:` mirrors
+// this struct key for key.
 #pragma once
 
 #include <string>
