@@ -74,7 +74,9 @@ int Run(int argc, char** argv) {
   dataset.last_frame = range.second;
   dataset.load_scans = true;
   const std::string provider = args.Get("provider", "lidar");
-  dataset.load_right = dataset.load_right || provider == "stereo";
+  std::vector<studies::StudyProvider> providers;
+  providers.push_back({provider, sensors::CreateSeedProvider(provider, config)});
+  dataset.load_right = dataset.load_right || providers.back().provider->NeedsRightCamera();
   studies::SeedStudyOptions study;
   config.Read("patch_match", &study.patch_match);
   if (args.Has("backend") && !mvs::FromString(args.Get("backend"), &study.patch_match.backend))
@@ -105,8 +107,6 @@ int Run(int argc, char** argv) {
     k.mask = *f.eval_mask;
     kept[f.frame] = std::move(k);
   };
-  std::vector<studies::StudyProvider> providers;
-  providers.push_back({provider, sensors::CreateSeedProvider(provider, config)});
   const std::vector<studies::SeedStudyRun> runs = studies::RunSeedStudy(seq, providers, study);
 
   // Multi-view consistency of PatchMatch's own depth against the 4 temporal neighbours.

@@ -6,6 +6,12 @@
 //
 //   seed_fill_benchmark DATASET [--config FILE] [--frames A:B] [--downscale N] [--seed-fraction F]
 //                       [--provider lidar|stereo] [--reaches DEG,..] [--sigmas S,..] [--json OUT]
+//                       [--breakdown]
+//
+// --breakdown: where each variant's squared error comes from, over the held-out pixels of all
+// frames pooled: inside or outside the seed planes, by ground-truth depth.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -30,6 +36,13 @@ using namespace urbanmvs;
 
 namespace {
 
+// Pooled errors of one region (inside/outside the seed planes) and ground-truth depth bin.
+constexpr double kBinEdges[] = {0, 10, 20, 40, 1e9};
+constexpr int kBins = 4;
+struct Bin {
+  double pixels = 0, sq = 0, abs_rel = 0, signed_rel = 0;
+};
+
 struct Variant {
   std::string name;
   bool planes = true;  // seed planes where valid, else the fill
@@ -37,18 +50,59 @@ struct Variant {
   eval::MetricsAccumulator all;
   double inside = 0, outside = 0;
   int frames = 0;
+  Bin bins[2][kBins];  // [outside, inside][depth bin]
 };
+
+void AddBreakdown(const ImageF& depth, const ImageF& gt, const ImageU8& mask, const SeedMap& planes,
+                  const eval::EvalOptions& o, Variant* v) {
+  for (int y = 0; y < gt.height(); ++y) {
+    for (int x = 0; x < gt.width(); ++x) {
+      const float g = gt(x, y), d = depth(x, y);
+      if (mask(x, y) == 0 || !(g > 0) || !(d > 0) || !std::isfinite(d)) continue;
+      const double gc = std::clamp<double>(g, o.min_depth, o.max_depth);
+      const double dc = std::clamp<double>(d, o.min_depth, o.max_depth);
+      int b = 0;
+      while (b + 1 < kBins && gc >= kBinEdges[b + 1]) ++b;
+      Bin& bin = v->bins[planes.valid(x, y) != 0 ? 1 : 0][b];
+      bin.pixels += 1;
+      bin.sq += (dc - gc) * (dc - gc);
+      bin.abs_rel += std::abs(dc - gc) / gc;
+      bin.signed_rel += (dc - gc) / gc;
+    }
+  }
+}
+
+void PrintBreakdown(const Variant& v) {
+  double pixels = 0, sq = 0;
+  for (const auto& region : v.bins)
+    for (const Bin& b : region) pixels += b.pixels, sq += b.sq;
+  if (pixels == 0) return;
+  std::printf("\n%s: pooled RMSE %.3f m over %.0f pixels\n", v.name.c_str(), std::sqrt(sq / pixels),
+              pixels);
+  std::printf("  %-8s %-9s %8s %9s %8s %8s %9s\n", "region", "depth m", "pixels", "sq err", "RMSE",
+              "AbsRel", "bias rel");
+  for (int r = 1; r >= 0; --r) {
+    for (int b = 0; b < kBins; ++b) {
+      const Bin& bin = v.bins[r][b];
+      if (bin.pixels == 0) continue;
+      std::printf("  %-8s %3.0f-%-5.0f %7.1f%% %8.1f%% %8.3f %8.4f %+9.4f\n",
+                  r ? "inside" : "outside", kBinEdges[b], std::min(kBinEdges[b + 1], 999.0),
+                  100 * bin.pixels / pixels, 100 * bin.sq / sq, std::sqrt(bin.sq / bin.pixels),
+                  bin.abs_rel / bin.pixels, bin.signed_rel / bin.pixels);
+    }
+  }
+}
 
 int Run(int argc, char** argv) {
   cli::Args args(
       argc, argv,
       {"config", "frames", "downscale", "seed-fraction", "json", "reaches", "sigmas", "provider"},
-      {"quiet"});
+      {"quiet", "breakdown"});
   if (args.Help() || args.Positional().size() != 1) {
     std::cout
         << "usage: seed_fill_benchmark DATASET [--config FILE] [--frames A:B] [--downscale N]\n"
            "  [--seed-fraction F] [--provider lidar|stereo] [--reaches a,b,..] [--sigmas a,b,..]\n"
-           "  [--json OUT]\n";
+           "  [--json OUT] [--breakdown]\n";
     return args.Help() ? 0 : 2;
   }
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
@@ -62,7 +116,8 @@ int Run(int argc, char** argv) {
   dataset.last_frame = range.second;
   dataset.load_scans = true;
   const std::string provider_name = args.Get("provider", "lidar");
-  dataset.load_right = dataset.load_right || provider_name == "stereo";
+  auto provider = sensors::CreateSeedProvider(provider_name, config);
+  dataset.load_right = dataset.load_right || provider->NeedsRightCamera();
   const double fraction = args.GetDouble("seed-fraction", 0.05);
   Sequence seq = io::ReadDataset(path, dataset);
   const int downscale = args.GetInt("downscale", 1);
@@ -103,7 +158,6 @@ int Run(int argc, char** argv) {
     gt.occlusion_window = eval::ScaledOcclusionWindow(f.camera.fx);
     gts.push_back(eval::GroundTruthFromLidar(seq.scans[i], seq.T_camera_lidar, f.camera, gt));
   }
-  auto provider = sensors::CreateSeedProvider(provider_name, config);
   provider->Prepare(seed_seq);
   const eval::EvalOptions metrics;
   for (int i = 0; i < seq.size(); ++i) {
@@ -123,6 +177,7 @@ int Run(int argc, char** argv) {
       v.all.Add(f.name, eval::ComputeDepthMetrics(depth, gts[i], metrics, mask));
       v.inside += eval::ComputeDepthMetrics(depth, gts[i], metrics, inside).abs_rel;
       v.outside += eval::ComputeDepthMetrics(depth, gts[i], metrics, outside).abs_rel;
+      if (args.Has("breakdown")) AddBreakdown(depth, gts[i], mask, r.map, metrics, &v);
       ++v.frames;
     }
     if (args.Has("quiet")) continue;
@@ -154,6 +209,8 @@ int Run(int argc, char** argv) {
     }
   }
   if (json) json << "\n]}\n";
+  if (args.Has("breakdown"))
+    for (const Variant& v : variants) PrintBreakdown(v);
   return 0;
 }
 
