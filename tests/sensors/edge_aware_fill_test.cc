@@ -68,9 +68,13 @@ TEST(EdgeAwareFill, KeepsEachSideOfADepthJumpWhereTheInterpolationMixesThem) {
   }
   EXPECT_GT(mixed, 100);
   // The planes stay as they are.
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x)
-      if (s.planes.valid(x, y) != 0) ASSERT_EQ(fill(x, y), s.planes.depth(x, y));
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      if (s.planes.valid(x, y) != 0) {
+        ASSERT_EQ(fill(x, y), s.planes.depth(x, y));
+      }
+    }
+  }
 }
 
 TEST(EdgeAwareFill, WithoutReachOrImageIsThePlanesAndTheInterpolation) {

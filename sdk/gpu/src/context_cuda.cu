@@ -24,6 +24,28 @@ cudaMemPool_t MemoryPool() {
   return pool;
 }
 
+namespace {
+
+// One blocking-sync event per thread, destroyed with the thread.
+struct WaitEvent {
+  cudaEvent_t event = nullptr;
+  WaitEvent() {
+    UMVS_CUDA_CHECK(
+        cudaEventCreateWithFlags(&event, cudaEventBlockingSync | cudaEventDisableTiming));
+  }
+  ~WaitEvent() {
+    if (event != nullptr) cudaEventDestroy(event);
+  }
+};
+
+}  // namespace
+
+void WaitFor(cudaStream_t stream) {
+  thread_local WaitEvent wait;
+  UMVS_CUDA_CHECK(cudaEventRecord(wait.event, stream));
+  UMVS_CUDA_CHECK(cudaEventSynchronize(wait.event));
+}
+
 StreamSet::StreamSet(int count) : streams_(count > 0 ? count : 1, nullptr) {
   gpu::RequireCudaDevice();
   for (cudaStream_t& s : streams_)

@@ -67,7 +67,7 @@ class CudaBackend final : public Backend {
       f.masks.push_back(std::move(buf));
     }
     f.host_pyramid = std::move(pyramid);
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    cuda::WaitFor(stream);
     std::lock_guard<std::mutex> lock(mutex_);
     frames_[frame] = std::move(f);
   }
@@ -94,7 +94,7 @@ class CudaBackend final : public Backend {
     }
     kernels_.initialize(view, dev, step, stream);
     InitializeCosts(task, view, nullptr);
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));  // the seed buffers die here
+    cuda::WaitFor(stream);  // the seed buffers die here
   }
 
   void Upsample(const LevelTask& task, const impl::UpsampleParams& params) override {
@@ -113,7 +113,7 @@ class CudaBackend final : public Backend {
     fine.upsampled_costs = DeviceBuffer<float>(n, stream);
     fine.upsampled.CopyFrom(fine.planes, stream);
     fine.upsampled_costs.CopyFrom(fine.costs, stream);
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    cuda::WaitFor(stream);
     std::lock_guard<std::mutex> lock(mutex_);
     frames_.at(task.frame).levels.erase(task.level + 1);
   }
@@ -161,7 +161,7 @@ class CudaBackend final : public Backend {
     std::vector<uint8_t> host_found(n);
     points.Download(host_points.data(), n, stream);
     found.Download(host_found.data(), n, stream);
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    cuda::WaitFor(stream);
     std::vector<impl::SupportPoint> out;
     for (size_t i = 0; i < n; ++i) {
       if (host_found[i]) out.push_back(host_points[i]);
@@ -180,7 +180,7 @@ class CudaBackend final : public Backend {
     DeviceBuffer<uint8_t> adopted(n, stream);
     kernels_.adopt_priors(view, view.priors, adopt_threshold, adopted.data(), stream);
     InitializeCosts(task, view, adopted.data());
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));  // `priors` (host) and `adopted` die here
+    cuda::WaitFor(stream);  // `priors` (host) and `adopted` die here
   }
 
   void ClearPriors(const LevelTask& task) override {
@@ -198,7 +198,7 @@ class CudaBackend final : public Backend {
     DeviceBuffer<uint8_t> adopted(n, stream);
     kernels_.adopt_priors(view, view.seeds, adopt_threshold, adopted.data(), stream);
     InitializeCosts(task, view, adopted.data());
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    cuda::WaitFor(stream);
   }
 
   void Publish(const LevelTask& task, int stage) override {
@@ -207,7 +207,7 @@ class CudaBackend final : public Backend {
     const int n = static_cast<int>(NumPixels(task));
     DeviceBuffer<float> depth(n, stream);
     kernels_.depth_of_planes(level.planes.data(), depth.data(), n, stream);
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    cuda::WaitFor(stream);
     std::lock_guard<std::mutex> lock(mutex_);
     frames_.at(task.frame).published[stage] = std::move(depth);
   }
@@ -228,7 +228,7 @@ class CudaBackend final : public Backend {
     kernels_.consistent_views(view, max_reprojection, max_relative_depth, counts.data(), stream);
     ImageU8 out(task.K.width, task.K.height, 1, 0);
     counts.Download(out.data(), n, stream);
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    cuda::WaitFor(stream);
     return out;
   }
   DepthNormalMaps Download(const LevelTask& task) override {
@@ -250,7 +250,7 @@ class CudaBackend final : public Backend {
         f.masks[task.level].Download(mask.data(), n, stream);
       }
     }
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    cuda::WaitFor(stream);
     return ToMaps(task, planes.data(), costs.data(), views.data(),
                   mask.empty() ? nullptr : mask.data());
   }
@@ -261,11 +261,11 @@ class CudaBackend final : public Backend {
     const size_t n = NumPixels(task);
     std::vector<impl::Plane> planes(n);
     level.planes.Download(planes.data(), n, stream);
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    cuda::WaitFor(stream);
     FromMaps(maps, planes.data());
     level.planes.Upload(planes.data(), n, stream);
     InitializeCosts(task, View(task, level, -1), nullptr);
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    cuda::WaitFor(stream);
   }
 
   void Refine(const LevelTask& task, LevelRefiner& refiner) override {
@@ -311,9 +311,7 @@ class CudaBackend final : public Backend {
     Upload(task, maps);
   }
 
-  void Synchronize(const LevelTask& task) override {
-    UMVS_CUDA_CHECK(cudaStreamSynchronize(Stream(task)));
-  }
+  void Synchronize(const LevelTask& task) override { cuda::WaitFor(Stream(task)); }
 
  private:
   cudaStream_t Stream(const LevelTask& task) const {

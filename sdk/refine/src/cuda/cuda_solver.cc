@@ -148,7 +148,7 @@ class CudaSolver final : public Solver {
     if (!input.device_memory) ws->planes.Download(input.planes, n, stream);
     UMVS_CUDA_CHECK(cudaEventRecord(ws->done, stream));
     // Host results (downloads, report) must be complete before returning; device calls stay async.
-    if (report || !input.device_memory) UMVS_CUDA_CHECK(cudaStreamSynchronize(stream));
+    if (report || !input.device_memory) cuda::WaitFor(stream);
     if (report) {
       stats.valid = true;
       stats.nodes = static_cast<int>(nodes);

@@ -20,8 +20,10 @@ struct TrianglePlaneOptions {
   // few hundred kept points.
   double max_edge_angle_deg = 6.0;
   // A triangle is dropped when its largest corner depth exceeds its smallest by more than this
-  // factor (a depth jump: a pole in front of a facade), > 1.
-  double max_depth_ratio = 1.5;
+  // factor (a depth jump: a pole in front of a facade), > 1. Not tighter: the road far ahead is
+  // seen at 1-3 degrees, so a triangle across a few scan rows there spans a ratio of 1.5-2, and a
+  // tighter test leaves the far road to the fill (docs/BENCHMARKS.md).
+  double max_depth_ratio = 2.0;
   // A triangle is dropped when its plane is seen at a grazing angle below this, degrees (the angle
   // between the plane and the ray through the triangle's centroid), in [0, 90). Depth
   // discontinuities that passed the ratio test look like planes seen edge-on. The road 80 m ahead

@@ -14,6 +14,13 @@ namespace urbanmvs::cuda {
 // round trip). Throws UnsupportedError without a device.
 cudaMemPool_t MemoryPool();
 
+// Waits until the work queued on `stream` is done, the calling thread asleep meanwhile (an event
+// made with cudaEventBlockingSync, one per thread). cudaStreamSynchronize would spin: with one
+// context on a many-core host, the runtime's default keeps every waiting thread busy, and the
+// backends' stream workers spend most of their time waiting. The process's device flags stay
+// as they are. Throws CudaError.
+void WaitFor(cudaStream_t stream);
+
 // Non-blocking streams on the current device, destroyed with the set (after the device is idle:
 // the holder's work may still be queued on them).
 class StreamSet {
