@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "crc32.h"
 #include "test_data.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
@@ -391,6 +392,15 @@ TEST(TileMap, DamagedFilesAreNamed) {
   Overwrite(manifest, text.substr(0, 40));
   EXPECT_THROW(MapReader{dir}, InputError);
   fs::remove_all(dir);
+}
+
+// The checksums written into map files: CRC-32 (IEEE), its standard check value, and continued.
+TEST(Crc32, CheckValueAndContinuation) {
+  const std::string text = "123456789";
+  EXPECT_EQ(internal::Crc32(text.data(), text.size()), 0xCBF43926u);
+  EXPECT_EQ(internal::Crc32(text.data(), 0), 0u);
+  const uint32_t head = internal::Crc32(text.data(), 4);
+  EXPECT_EQ(internal::Crc32(text.data() + 4, text.size() - 4, head), 0xCBF43926u);
 }
 
 TEST(VoxelChunk, ConcatenatedChunksMerge) {
