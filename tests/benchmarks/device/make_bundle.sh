@@ -15,7 +15,8 @@ cmake -S . -B build -DURBANMVS_STATIC_DEPS=ON >/dev/null
 cmake --build build --parallel "$(nproc)" --target $targets
 paths=""
 for t in $targets; do
-  p=$(find build -type f -name "$t" -perm -u+x -not -path "*/CMakeFiles/*" | head -1)
+  # (Not the copy that the downstream test installs under build/tests/downstream.)
+  p=$(find build -type f -name "$t" -perm -u+x -not -path "*/CMakeFiles/*" -not -path "build/tests/downstream/*" | head -1)
   if [ -z "$p" ]; then
     echo "make_bundle: no executable named $t under build/" >&2
     exit 1
