@@ -13,10 +13,9 @@
 #include "args.h"
 #include "run_command.h"
 #include "test_data.h"
+#include "tiny_street.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/io/depth_io.h"
-#include "urbanmvs/sim/street_io.h"
-#include "urbanmvs/sim/synthetic_street.h"
 
 namespace urbanmvs::cli {
 int RunDepth(int argc, char** argv);
@@ -44,14 +43,7 @@ const Files& StreetFiles() {
   static const Files files = [] {
     Files f;
     f.dir = urbanmvs::testing::TempDir("depth_cmd");
-    f.street = f.dir + "/street";
-    sim::SyntheticStreetOptions o;
-    o.width = 160;
-    o.height = 48;
-    o.num_frames = 4;
-    o.color = false;
-    o.render_right = false;
-    sim::WriteStreet(f.street, sim::GenerateStreet(o));
+    f.street = urbanmvs::testing::WriteTinyStreet(f.dir);
     f.config = f.dir + "/fast.yaml";
     std::ofstream(f.config) << "patch_match:\n  min_depth: 1.0\n  max_depth: 80.0\n"
                                "  num_scales: 1\n  num_photo_iterations: 2\n"
