@@ -1,5 +1,9 @@
 // The per-pixel cost against exact ground truth: the true plane must match better than a wrong
 // depth.
+#include <cmath>
+#include <limits>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "frame_view_builder.h"
@@ -77,6 +81,83 @@ TEST(MatchingCost, TruePlaneMatches) {
   EXPECT_LT(sum_true / n, 0.25);
   EXPECT_LT(sum_true / n, 0.7 * sum_wrong / n);
   EXPECT_GT(better, 0.85 * n);
+}
+
+// Clamp-to-edge bilinear reads: the usual formula inside, the edge texel beyond it, and a finite
+// value for any coordinate (huge, infinite, NaN).
+TEST(ImageSampler, BilinearClampsToTheEdge) {
+  const int w = 5, h = 4;
+  std::vector<uint8_t> img(w * h);
+  for (int i = 0; i < w * h; ++i) img[i] = static_cast<uint8_t>(17 * i % 251);
+  const impl::ImageSampler s{img.data(), w, h, w};
+  auto at = [&](int x, int y) { return static_cast<float>(img[y * w + x]); };
+  const float a = 0.25f, b = 0.75f;
+  const float inside =
+      (1 - b) * ((1 - a) * at(1, 2) + a * at(2, 2)) + b * ((1 - a) * at(1, 3) + a * at(2, 3));
+  EXPECT_EQ(s.Bilinear(1.25f, 2.75f), inside);
+  EXPECT_FLOAT_EQ(s.Bilinear(-7.f, 0.f), at(0, 0));
+  EXPECT_FLOAT_EQ(s.Bilinear(1e30f, 1.f), at(w - 1, 1));
+  EXPECT_FLOAT_EQ(s.Bilinear(2.f, -std::numeric_limits<float>::infinity()), at(2, 0));
+  EXPECT_FLOAT_EQ(s.Bilinear(w - 0.5f, h - 0.5f), at(w - 1, h - 1));
+  EXPECT_FLOAT_EQ(s.Bilinear(std::nanf(""), 0.f), at(w - 1, 0));  // NaN takes the far edge
+  EXPECT_TRUE(std::isfinite(s.Bilinear(std::nanf(""), std::nanf(""))));
+}
+
+// The CPU reads the sources' float copies (its window loops vectorize over them); the costs must
+// be those of the bytes, bit for bit, for any hypothesis.
+TEST(MatchingCost, FloatCopyGivesTheSameCosts) {
+  sim::SyntheticStreetOptions so;
+  so.width = 160;
+  so.height = 48;
+  so.num_frames = 2;
+  so.render_lidar = false;
+  so.render_right = false;
+  so.color = false;
+  const sim::SyntheticStreet street = sim::GenerateStreet(so);
+  internal::LevelTask task;
+  const Frame& ref = street.sequence.frames[1];
+  const Frame& src = street.sequence.frames[0];
+  task.K = internal::ToIntrinsics(ref.camera);
+  task.min_depth = 1;
+  task.max_depth = 80;
+  internal::SourceLink link;
+  link.K = internal::ToIntrinsics(src.camera);
+  const Pose T = src.T_world_camera.inverse() * ref.T_world_camera;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) link.T_src_ref.R.m[3 * i + j] = T.linear()(i, j);
+  link.T_src_ref.t = {float(T.translation().x()), float(T.translation().y()),
+                      float(T.translation().z())};
+  task.sources.push_back(link);
+  const std::vector<float> values(src.image.data(), src.image.data() + src.image.size());
+  internal::FrameViewParts parts;
+  parts.ref_image = ref.image.data();
+  parts.ref_pitch = ref.camera.width;
+  internal::SourceParts sp;
+  sp.image = src.image.data();
+  sp.pitch = src.camera.width;
+  parts.sources.push_back(sp);
+  const impl::FrameView bytes = internal::BuildFrameView(task, parts);
+  parts.sources[0].values = values.data();
+  const impl::FrameView floats = internal::BuildFrameView(task, parts);
+  impl::RefPatch patch;
+  int compared = 0;
+  for (int y = 0; y < so.height; y += 2) {
+    for (int x = 0; x < so.width; x += 3) {
+      impl::BuildRefPatch(bytes, x, y, patch);
+      for (int j = 0; j < 8; ++j) {
+        // Planes from fronto-parallel to steep, near to far: samples land inside the image,
+        // across its border and far outside it.
+        const float nx = 0.3f * std::sin(float(j + x)), ny = 0.3f * std::cos(float(j * y));
+        const hd::Vec3f n = hd::Normalized(hd::Vec3f{nx, ny, -1.f});
+        const impl::Plane h = impl::MakePlane(n, 1.5f * std::pow(1.8f, float(j)));
+        const float cb = impl::MatchingCost(bytes, patch, bytes.src[0], x, y, h);
+        const float cf = impl::MatchingCost(floats, patch, floats.src[0], x, y, h);
+        ASSERT_EQ(cb, cf) << "pixel " << x << "," << y << " plane " << j;
+        compared += cb < impl::kMaxCost;
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
 }
 
 }  // namespace

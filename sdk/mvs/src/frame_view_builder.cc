@@ -14,8 +14,12 @@ impl::FrameView BuildFrameView(const LevelTask& task, const FrameViewParts& part
     const SourceLink& s = task.sources[i];
     impl::SourceView& sv = v.src[i];
     impl::SetSourceGeometry(sv, task.K, s.K, s.T_src_ref);
-    sv.image = {parts.sources[i].image, s.K.width, s.K.height, parts.sources[i].pitch,
-                parts.sources[i].texture};
+    sv.image = {parts.sources[i].image,
+                s.K.width,
+                s.K.height,
+                parts.sources[i].pitch,
+                parts.sources[i].texture,
+                parts.sources[i].values};
     sv.mask = parts.sources[i].mask;
     sv.depth = parts.sources[i].depth;
   }

@@ -16,6 +16,7 @@ struct SourceParts {
   const uint8_t* mask = nullptr;
   const float* depth = nullptr;
   unsigned long long texture = 0;  // CUDA texture object over `image` (0 on the CPU)
+  const float* values = nullptr;   // `image` as floats, same pitch (the CPU)
 };
 
 struct FrameViewParts {

@@ -5,10 +5,23 @@
 
 #include "backend.h"
 #include "frame_view_builder.h"
+#include "urbanmvs/core/cpu_clones.h"
 #include "urbanmvs/core/parallel.h"
 
 namespace urbanmvs::mvs::internal {
 namespace {
+
+// The pixels of one colour in row y (the matching window's loops vectorize in the AVX2 copy).
+UMVS_CPU_CLONES void UpdateRow(const impl::FrameView& view, const impl::PassParams& pass, int y) {
+  impl::RefPatch patch;
+  for (int x = (y + pass.color) & 1; x < view.K0.width; x += 2) {
+    if (view.num_sources <= 4) {
+      impl::UpdatePixel<4>(view, pass, x, y, patch);
+    } else {
+      impl::UpdatePixel<impl::kMaxSources>(view, pass, x, y, patch);
+    }
+  }
+}
 
 struct CpuLevel {
   std::vector<impl::Plane> planes;
@@ -22,6 +35,7 @@ struct CpuLevel {
 
 struct CpuFrame {
   std::vector<ImageU8> pyramid;
+  std::vector<std::vector<float>> values;  // the pyramid as floats (the cost's vector gathers)
   std::vector<ImageU8> masks;
   std::map<int, CpuLevel> levels;
   std::map<int, std::vector<float>> published;  // stage -> depth of the level it was published at
@@ -32,9 +46,14 @@ class CpuBackend final : public Backend {
   explicit CpuBackend(const PatchMatchOptions& options) : num_threads_(options.num_threads) {}
 
   void AddFrame(int frame, std::vector<ImageU8> pyramid, std::vector<ImageU8> masks) override {
+    std::vector<std::vector<float>> values(pyramid.size());
+    for (size_t l = 0; l < pyramid.size(); ++l) {
+      values[l].assign(pyramid[l].data(), pyramid[l].data() + pyramid[l].size());
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     CpuFrame& f = frames_[frame];
     f.pyramid = std::move(pyramid);
+    f.values = std::move(values);
     f.masks = std::move(masks);
   }
 
@@ -81,18 +100,7 @@ class CpuBackend final : public Backend {
         p.step = PassStep(it, color);
         p.perturbation = pass.perturbation * PerturbationScale(it);
         ParallelFor(
-            0, task.K.height,
-            [&](int y) {
-              impl::RefPatch patch;
-              for (int x = (y + color) & 1; x < task.K.width; x += 2) {
-                if (view.num_sources <= 4) {
-                  impl::UpdatePixel<4>(view, p, x, y, patch);
-                } else {
-                  impl::UpdatePixel<impl::kMaxSources>(view, p, x, y, patch);
-                }
-              }
-            },
-            num_threads_);
+            0, task.K.height, [&](int y) { UpdateRow(view, p, y); }, num_threads_);
       }
     }
   }
@@ -287,6 +295,7 @@ class CpuBackend final : public Backend {
       const CpuFrame& src = frames_.at(s.frame);
       SourceParts sp;
       sp.image = src.pyramid.at(task.level).data();
+      sp.values = src.values.at(task.level).data();
       sp.pitch = s.K.width;
       sp.mask = task.level < static_cast<int>(src.masks.size()) && !src.masks[task.level].empty()
                     ? src.masks[task.level].data()

@@ -18,6 +18,9 @@ struct ImageSampler {
   int height = 0;
   int pitch = 0;
   unsigned long long texture = 0;  // cudaTextureObject_t over the same memory (device only; CPU: 0)
+  // The same pixels as floats, where the backend keeps them (the CPU, whose window loops gather
+  // them; there is no vector gather of bytes).
+  const float* values = nullptr;
 
   UMVS_HD float At(int x, int y) const {
     x = x < 0 ? 0 : (x >= width ? width - 1 : x);
@@ -29,44 +32,56 @@ struct ImageSampler {
 #endif
   }
 
+  // The four texels around (u, v) and the weight of the far ones, clamped to the edge: the
+  // coordinates are clamped to [-1, size] first (so that a huge or infinite one cannot overflow the
+  // int, and a NaN takes the far edge), then every pixel takes the same branch-free path, which the
+  // CPU's loops over a window vectorize.
+  struct Footprint {
+    int i00, i10, i01, i11;  // offsets of (x0, y0), (x1, y0), (x0, y1), (x1, y1) in `data`
+    float a, b;              // weights of x1 and y1
+  };
+  UMVS_HD Footprint Locate(float u, float v) const {
+    const float w = static_cast<float>(width), h = static_cast<float>(height);
+    const float cu = ClampCoordinate(u, w), cv = ClampCoordinate(v, h);
+    const float fu = floorf(cu), fv = floorf(cv);
+    const int x0 = static_cast<int>(ClampTexel(fu, w)),
+              x1 = static_cast<int>(ClampTexel(fu + 1.f, w));
+    const int y0 = static_cast<int>(ClampTexel(fv, h)) * pitch;
+    const int y1 = static_cast<int>(ClampTexel(fv + 1.f, h)) * pitch;
+    return {y0 + x0, y0 + x1, y1 + x0, y1 + x1, cu - fu, cv - fv};
+  }
+
+  UMVS_HD static float Blend(float p00, float p10, float p01, float p11, float a, float b) {
+    return (1.f - b) * ((1.f - a) * p00 + a * p10) + b * ((1.f - a) * p01 + a * p11);
+  }
+
   UMVS_HD float Bilinear(float u, float v) const {
 #if defined(__CUDA_ARCH__) && !defined(UMVS_EXACT_ARITHMETIC)
     return tex2D<float>(static_cast<cudaTextureObject_t>(texture), u + 0.5f, v + 0.5f) * 255.f;
 #else
-    const float fu = floorf(u), fv = floorf(v);
-    const float a = u - fu, b = v - fv;
-    // The bounds are tested on the floats: a huge or infinite coordinate would overflow the int
-    // (and a NaN fails every comparison, so it takes the clamped path).
-    if (fu >= 0.f && fv >= 0.f && fu < static_cast<float>(width - 1) &&
-        fv < static_cast<float>(height - 1)) {
-      const int x0 = static_cast<int>(fu), y0 = static_cast<int>(fv);
-      // Inside: the four texels without clamping (same arithmetic as below).
-      const uint8_t* r0 = data + y0 * pitch + x0;
-      const uint8_t* r1 = r0 + pitch;
-      const float p00 = Load(r0), p10 = Load(r0 + 1), p01 = Load(r1), p11 = Load(r1 + 1);
-      return (1.f - b) * ((1.f - a) * p00 + a * p10) + b * ((1.f - a) * p01 + a * p11);
-    }
-    // Clamped to one texel beyond the border before the conversion, so that x0 + 1 cannot overflow.
-    int x0 = static_cast<int>(fmaxf(-1.f, fminf(fu, static_cast<float>(width))));
-    int y0 = static_cast<int>(fmaxf(-1.f, fminf(fv, static_cast<float>(height))));
-    int x1 = x0 + 1, y1 = y0 + 1;
-    x0 = x0 < 0 ? 0 : (x0 >= width ? width - 1 : x0);
-    x1 = x1 < 0 ? 0 : (x1 >= width ? width - 1 : x1);
-    y0 = y0 < 0 ? 0 : (y0 >= height ? height - 1 : y0);
-    y1 = y1 < 0 ? 0 : (y1 >= height ? height - 1 : y1);
-    const float p00 = Texel(x0, y0), p10 = Texel(x1, y0), p01 = Texel(x0, y1), p11 = Texel(x1, y1);
-    return (1.f - b) * ((1.f - a) * p00 + a * p10) + b * ((1.f - a) * p01 + a * p11);
+    const Footprint t = Locate(u, v);
+    return Blend(Load(data + t.i00), Load(data + t.i10), Load(data + t.i01), Load(data + t.i11),
+                 t.a, t.b);
 #endif
   }
 
- private:
-  UMVS_HD float Texel(int x, int y) const { return Load(data + y * pitch + x); }
   UMVS_HD static float Load(const uint8_t* p) {
 #if defined(__CUDA_ARCH__)
     return static_cast<float>(__ldg(p));
 #else
     return static_cast<float>(*p);
 #endif
+  }
+
+ private:
+  // Comparisons written as selects (not fminf / fmaxf), which vectorize.
+  UMVS_HD static float ClampCoordinate(float c, float size) {
+    c = c <= size ? c : size;
+    return c >= -1.f ? c : -1.f;
+  }
+  UMVS_HD static float ClampTexel(float t, float size) {
+    t = t <= size - 1.f ? t : size - 1.f;
+    return t >= 0.f ? t : 0.f;
   }
 };
 

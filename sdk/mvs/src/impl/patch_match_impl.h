@@ -245,6 +245,29 @@ UMVS_HD void BuildRefPatch(const FrameView& f, int x, int y, Patch& p) {
   p.var = swrr / sw - mean * mean;
 }
 
+// Where the window sample at offset (dx, dy) from the pixel lands in the source image under H,
+// given the projection `center` of the pixel itself.
+UMVS_HD Vec2f WindowSample(const Mat3f& H, Vec3f center, float dx, float dy) {
+  const float rx = center.x + dy * H.m[1], ry = center.y + dy * H.m[4], rz = center.z + dy * H.m[7];
+  const float inv_z = 1.f / (rz + dx * H.m[6]);
+  return {(rx + dx * H.m[0]) * inv_z, (ry + dx * H.m[3]) * inv_z};
+}
+
+// The bilinear intensities of the whole window (sample k at offsets PatchOffset(k % kPatchSide),
+// PatchOffset(k / kPatchSide)), read from `pixels`: the image's bytes or its float copy.
+template <class Pixel>
+UMVS_HD void WindowValues(const ImageSampler& image, const Pixel* pixels, const Mat3f& H,
+                          Vec3f center, float* val) {
+  for (int k = 0; k < kPatchSamples; ++k) {
+    const Vec2f q =
+        WindowSample(H, center, PatchOffset(k % kPatchSide), PatchOffset(k / kPatchSide));
+    const ImageSampler::Footprint t = image.Locate(q.x, q.y);
+    val[k] = ImageSampler::Blend(
+        static_cast<float>(pixels[t.i00]), static_cast<float>(pixels[t.i10]),
+        static_cast<float>(pixels[t.i01]), static_cast<float>(pixels[t.i11]), t.a, t.b);
+  }
+}
+
 // 1 - NCC of the reference window at (x, y) against source view `s` under hypothesis `plane`.
 // kMaxCost if the centre projects behind the source camera, outside its image or into its mask, or
 // if either window has (almost) no variance.
@@ -278,32 +301,60 @@ UMVS_HD float MatchingCost(const FrameView& f, const Patch& ref, const SourceVie
     const int mx = static_cast<int>(cu + 0.5f), my = static_cast<int>(cv + 0.5f);
     if (s.mask[my * s.K.width + mx] == 0) return kMaxCost;
   }
-  float sws = 0.f, swss = 0.f, swrs = 0.f;
+  // The window's sums in kLanes interleaved partial sums (sample k into sum k % kLanes), added in
+  // pairs at the end: the CPU's loops vectorize and the exact CUDA kernels round like them. The
+  // default kernels keep one running sum (fewer registers).
+#if defined(__CUDA_ARCH__) && !defined(UMVS_EXACT_ARITHMETIC)
+  constexpr int kLanes = 1;
+#else
+  constexpr int kLanes = 4;
+#endif
+  float sws[kLanes], swss[kLanes], swrs[kLanes];
+  for (int l = 0; l < kLanes; ++l) sws[l] = swss[l] = swrs[l] = 0.f;
 #if defined(__CUDA_ARCH__)
 #pragma unroll
-#endif
   for (int ky = 0; ky < kPatchSide; ++ky) {
-    const float dy = PatchOffset(ky);
-    const float rx = center.x + dy * H.m[1], ry = center.y + dy * H.m[4],
-                rz = center.z + dy * H.m[7];
-#if defined(__CUDA_ARCH__)
 #pragma unroll
-#endif
     for (int kx = 0; kx < kPatchSide; ++kx) {
-      const float dx = PatchOffset(kx);
-      const float inv_z = 1.f / (rz + dx * H.m[6]);
-      const float v = s.image.Bilinear((rx + dx * H.m[0]) * inv_z, (ry + dx * H.m[3]) * inv_z);
       const int k = ky * kPatchSide + kx;
+      const Vec2f q = WindowSample(H, center, PatchOffset(kx), PatchOffset(ky));
+      const float v = s.image.Bilinear(q.x, q.y);
       const float wv = ref.w(k) * v;
-      sws += wv;
-      swss += wv * v;
-      swrs += ref.wr(k) * v;
+      sws[k % kLanes] += wv;
+      swss[k % kLanes] += wv * v;
+      swrs[k % kLanes] += ref.wr(k) * v;
     }
   }
-  const float mean = sws / ref.sum_w;
-  const float var = swss / ref.sum_w - mean * mean;
+#else
+  // The CPU: the samples' intensities in one loop (no dependence between samples, so it
+  // vectorizes, from the float copy of the image where there is one), the sums in another.
+  float val[kPatchSamples];
+  if (s.image.values != nullptr) {
+    WindowValues(s.image, s.image.values, H, center, val);
+  } else {
+    WindowValues(s.image, s.image.data, H, center, val);
+  }
+  for (int k = 0; k < kPatchSamples; k += kLanes) {
+    for (int l = 0; l < kLanes; ++l) {
+      const float v = val[k + l];
+      const float wv = ref.w(k + l) * v;
+      sws[l] += wv;
+      swss[l] += wv * v;
+      swrs[l] += ref.wr(k + l) * v;
+    }
+  }
+#endif
+  for (int l = kLanes / 2; l > 0; l /= 2) {
+    for (int i = 0; i < l; ++i) {
+      sws[i] += sws[i + l];
+      swss[i] += swss[i + l];
+      swrs[i] += swrs[i + l];
+    }
+  }
+  const float mean = sws[0] / ref.sum_w;
+  const float var = swss[0] / ref.sum_w - mean * mean;
   if (var < f.cost.min_variance) return kMaxCost;
-  const float ncc = (swrs / ref.sum_w) / sqrtf(ref.var * var);
+  const float ncc = (swrs[0] / ref.sum_w) / sqrtf(ref.var * var);
   return fminf(kMaxCost, fmaxf(0.f, 1.f - ncc));
 }
 
