@@ -13,15 +13,33 @@
 namespace urbanmvs::mvs {
 namespace {
 
-TEST(MatchingCost, TruePlaneMatches) {
+sim::SyntheticStreet GreyStreet(int width, int height, int frames) {
   sim::SyntheticStreetOptions so;
-  so.width = 320;
-  so.height = 96;
-  so.num_frames = 3;
+  so.width = width;
+  so.height = height;
+  so.num_frames = frames;
   so.render_lidar = false;
   so.render_right = false;
   so.color = false;
-  const sim::SyntheticStreet street = sim::GenerateStreet(so);
+  return sim::GenerateStreet(so);
+}
+
+// Frame `s` of the street as a source of `ref`: its intrinsics and the transform into it.
+internal::SourceLink LinkTo(const Frame& ref, const Frame& src, int s) {
+  internal::SourceLink link;
+  link.frame = s;
+  link.K = internal::ToIntrinsics(src.camera);
+  const Pose T = src.T_world_camera.inverse() * ref.T_world_camera;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) link.T_src_ref.R.m[3 * i + j] = T.linear()(i, j);
+  link.T_src_ref.t = {float(T.translation().x()), float(T.translation().y()),
+                      float(T.translation().z())};
+  return link;
+}
+
+TEST(MatchingCost, TruePlaneMatches) {
+  const int width = 320, height = 96;
+  const sim::SyntheticStreet street = GreyStreet(width, height, 3);
   internal::LevelTask task;
   const Frame& ref = street.sequence.frames[1];
   task.K = internal::ToIntrinsics(ref.camera);
@@ -32,15 +50,7 @@ TEST(MatchingCost, TruePlaneMatches) {
   parts.ref_pitch = ref.camera.width;
   for (int s : {0, 2}) {
     const Frame& src = street.sequence.frames[s];
-    internal::SourceLink link;
-    link.frame = s;
-    link.K = internal::ToIntrinsics(src.camera);
-    const Pose T = src.T_world_camera.inverse() * ref.T_world_camera;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) link.T_src_ref.R.m[3 * i + j] = T.linear()(i, j);
-    link.T_src_ref.t = {float(T.translation().x()), float(T.translation().y()),
-                        float(T.translation().z())};
-    task.sources.push_back(link);
+    task.sources.push_back(LinkTo(ref, src, s));
     internal::SourceParts sp;
     sp.image = src.image.data();
     sp.pitch = src.camera.width;
@@ -50,8 +60,8 @@ TEST(MatchingCost, TruePlaneMatches) {
   double sum_true = 0, sum_wrong = 0;
   int n = 0, better = 0;
   impl::RefPatch patch;
-  for (int y = 10; y < so.height - 10; y += 3) {
-    for (int x = 10; x < so.width - 10; x += 3) {
+  for (int y = 10; y < height - 10; y += 3) {
+    for (int x = 10; x < width - 10; x += 3) {
       const float d = street.depth[1](x, y);
       if (!(d > 0)) continue;
       const auto lab = static_cast<sim::Label>(street.labels[1](x, y));
@@ -106,28 +116,15 @@ TEST(ImageSampler, BilinearClampsToTheEdge) {
 // The CPU reads the sources' float copies (its window loops vectorize over them); the costs must
 // be those of the bytes, bit for bit, for any hypothesis.
 TEST(MatchingCost, FloatCopyGivesTheSameCosts) {
-  sim::SyntheticStreetOptions so;
-  so.width = 160;
-  so.height = 48;
-  so.num_frames = 2;
-  so.render_lidar = false;
-  so.render_right = false;
-  so.color = false;
-  const sim::SyntheticStreet street = sim::GenerateStreet(so);
+  const int width = 160, height = 48;
+  const sim::SyntheticStreet street = GreyStreet(width, height, 2);
   internal::LevelTask task;
   const Frame& ref = street.sequence.frames[1];
   const Frame& src = street.sequence.frames[0];
   task.K = internal::ToIntrinsics(ref.camera);
   task.min_depth = 1;
   task.max_depth = 80;
-  internal::SourceLink link;
-  link.K = internal::ToIntrinsics(src.camera);
-  const Pose T = src.T_world_camera.inverse() * ref.T_world_camera;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) link.T_src_ref.R.m[3 * i + j] = T.linear()(i, j);
-  link.T_src_ref.t = {float(T.translation().x()), float(T.translation().y()),
-                      float(T.translation().z())};
-  task.sources.push_back(link);
+  task.sources.push_back(LinkTo(ref, src, 0));
   const std::vector<float> values(src.image.data(), src.image.data() + src.image.size());
   internal::FrameViewParts parts;
   parts.ref_image = ref.image.data();
@@ -141,8 +138,8 @@ TEST(MatchingCost, FloatCopyGivesTheSameCosts) {
   const impl::FrameView floats = internal::BuildFrameView(task, parts);
   impl::RefPatch patch;
   int compared = 0;
-  for (int y = 0; y < so.height; y += 2) {
-    for (int x = 0; x < so.width; x += 3) {
+  for (int y = 0; y < height; y += 2) {
+    for (int x = 0; x < width; x += 3) {
       impl::BuildRefPatch(bytes, x, y, patch);
       for (int j = 0; j < 8; ++j) {
         // Planes from fronto-parallel to steep, near to far: samples land inside the image,

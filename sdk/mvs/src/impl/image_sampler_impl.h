@@ -51,17 +51,20 @@ struct ImageSampler {
     return {y0 + x0, y0 + x1, y1 + x0, y1 + x1, cu - fu, cv - fv};
   }
 
-  UMVS_HD static float Blend(float p00, float p10, float p01, float p11, float a, float b) {
-    return (1.f - b) * ((1.f - a) * p00 + a * p10) + b * ((1.f - a) * p01 + a * p11);
+  // The bilinear value at a footprint, read from `pixels`: the image's bytes or a float copy of
+  // them with the same pitch.
+  template <class Pixel>
+  UMVS_HD static float Interpolate(const Pixel* pixels, const Footprint& t) {
+    const float p00 = Load(pixels + t.i00), p10 = Load(pixels + t.i10);
+    const float p01 = Load(pixels + t.i01), p11 = Load(pixels + t.i11);
+    return (1.f - t.b) * ((1.f - t.a) * p00 + t.a * p10) + t.b * ((1.f - t.a) * p01 + t.a * p11);
   }
 
   UMVS_HD float Bilinear(float u, float v) const {
 #if defined(__CUDA_ARCH__) && !defined(UMVS_EXACT_ARITHMETIC)
     return tex2D<float>(static_cast<cudaTextureObject_t>(texture), u + 0.5f, v + 0.5f) * 255.f;
 #else
-    const Footprint t = Locate(u, v);
-    return Blend(Load(data + t.i00), Load(data + t.i10), Load(data + t.i01), Load(data + t.i11),
-                 t.a, t.b);
+    return Interpolate(data, Locate(u, v));
 #endif
   }
 
@@ -72,6 +75,7 @@ struct ImageSampler {
     return static_cast<float>(*p);
 #endif
   }
+  UMVS_HD static float Load(const float* p) { return *p; }
 
  private:
   // Comparisons written as selects (not fminf / fmaxf), which vectorize.

@@ -261,10 +261,7 @@ UMVS_HD void WindowValues(const ImageSampler& image, const Pixel* pixels, const 
   for (int k = 0; k < kPatchSamples; ++k) {
     const Vec2f q =
         WindowSample(H, center, PatchOffset(k % kPatchSide), PatchOffset(k / kPatchSide));
-    const ImageSampler::Footprint t = image.Locate(q.x, q.y);
-    val[k] = ImageSampler::Blend(
-        static_cast<float>(pixels[t.i00]), static_cast<float>(pixels[t.i10]),
-        static_cast<float>(pixels[t.i01]), static_cast<float>(pixels[t.i11]), t.a, t.b);
+    val[k] = ImageSampler::Interpolate(pixels, image.Locate(q.x, q.y));
   }
 }
 

@@ -1,4 +1,4 @@
-// Function multiversioning for the CPU backends' hot loops. UMVS_CPU_CLONES before a function
+// Function multiversioning for a CPU backend's hot loop. UMVS_CPU_CLONES before a function
 // compiles it twice, with everything it calls inlined into each copy: for AVX2 (8-wide vector
 // loops) and for the x86-64 baseline; the loader picks the copy this CPU runs. AVX2 brings no
 // fused multiply-add, so both copies round alike (and like the CUDA kernels built without FMA).
