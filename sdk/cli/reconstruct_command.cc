@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -13,6 +14,7 @@
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/progress.h"
+#include "urbanmvs/core/timeline.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/eval/depth_preview.h"
 #include "urbanmvs/export/map_export.h"  // ExportOptions only, unless URBANMVS_CLI_WITH_EXPORT
@@ -28,7 +30,7 @@ namespace {
 const char kUsage[] =
     "usage: urbanmvs reconstruct [DATASET] --out MAP_DIR [--config FILE] [--frames A:B]\n"
     "                            [--backend cpu|cuda] [--seeds PROVIDER] [--previews] [--resume]\n"
-    "                            [--quiet]\n"
+    "                            [--timeline FILE] [--quiet]\n"
     "\n"
     "Reconstructs a dense 3D map: seeds (config seeds.provider) -> PatchMatch MVS with the\n"
     "refiner at every scale -> multi-view fusion -> a tile map in MAP_DIR, exported as one\n"
@@ -46,7 +48,7 @@ const char kUsage[] =
 }  // namespace
 
 int RunReconstruct(int argc, char** argv) {
-  const Args args(argc, argv, {"out", "config", "frames", "backend", "seeds"},
+  const Args args(argc, argv, {"out", "config", "frames", "backend", "seeds", "timeline"},
                   {"previews", "resume", "quiet"});
   if (args.Help()) {
     std::cout
@@ -56,6 +58,9 @@ int RunReconstruct(int argc, char** argv) {
            "\n                    pixel), as `urbanmvs depth` does, for `urbanmvs view`\n"
            "  --resume          continue an interrupted run in MAP_DIR (no point is added "
            "twice)\n"
+           "  --timeline FILE   write what each thread did when (every stage of every frame,\n"
+           "                    fusion, map inserts, checkpoints) as a Chrome trace for Perfetto\n"
+           "                    or chrome://tracing, and print the time per stage\n"
            "  --quiet           warnings and errors only\n";
     return 0;
   }
@@ -91,8 +96,20 @@ int RunReconstruct(int argc, char** argv) {
       io::WriteColmapArray((out / "cost" / (name + ".cost.bin")).string(), maps.cost);
     };
   }
+  std::unique_ptr<Timeline> timeline;
+  if (args.Has("timeline")) {
+    // Refused before the run rather than after it.
+    if (!std::ofstream(args.Get("timeline"), std::ios::app))
+      throw InputError(args.Get("timeline"), "cannot open the timeline file for writing");
+    timeline = std::make_unique<Timeline>();
+    callbacks.timeline = timeline.get();
+  }
   const pipeline::ReconstructReport report =
       reconstructor.Run(sequence, out.string(), source, args.Has("resume"), callbacks);
+  if (timeline) {
+    timeline->WriteChromeTrace(args.Get("timeline"));
+    std::printf("%stimeline: %s\n", timeline->Summary().c_str(), args.Get("timeline").c_str());
+  }
 
   // --- Export ------------------------------------------------------------------------------------
   Timer export_timer;

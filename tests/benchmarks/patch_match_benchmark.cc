@@ -5,7 +5,7 @@
 //
 //   patch_match_benchmark [--data DIR] [--frames A:B] [--backend cpu|cuda] [--downscale N]
 //                         [--config FILE] [--scales N] [--planar N] [--geom N] [--no-gc] [--json
-//                         OUT]
+//                         OUT] [--timeline TRACE.json]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -71,7 +71,7 @@ std::string MetricsJson(const eval::MetricsAccumulator& m) {
 int Run(int argc, char** argv) {
   cli::Args args(argc, argv,
                  {"data", "frames", "backend", "downscale", "config", "scales", "planar", "geom",
-                  "json", "streams", "sequence", "preview", "set"},
+                  "json", "streams", "sequence", "preview", "set", "timeline"},
                  {"no-gc", "quiet", "refine"});
   if (args.Help()) {
     std::cout
@@ -79,7 +79,7 @@ int Run(int argc, char** argv) {
            "A:B]\n"
            "  [--backend cpu|cuda] [--downscale 0|1|2] [--config FILE] [--scales N] [--planar N]\n"
            "  [--geom N] [--no-gc] [--refine] [--streams N] [--set key=value,...] [--preview DIR]\n"
-           "  [--json OUT]\n";
+           "  [--json OUT] [--timeline TRACE.json]\n";
     return 0;
   }
   if (args.Has("quiet")) SetLogLevel(LogLevel::kWarning);
@@ -152,7 +152,14 @@ int Run(int argc, char** argv) {
     refiner = std::make_unique<refine::GraphRefiner>(refiner_options);
     pm.SetRefiner(refiner.get());
   }
+  // --timeline: every stage of every frame per worker (a Chrome trace), and its summary below.
+  Timeline timeline;
+  if (args.Has("timeline")) pm.SetTimeline(&timeline);
   std::vector<DepthNormalMaps> maps = pm.Run(seq);
+  if (args.Has("timeline")) {
+    timeline.WriteChromeTrace(args.Get("timeline"));
+    std::printf("%s", timeline.Summary().c_str());
+  }
   const mvs::PatchMatchStats& st = pm.stats();
 
   // Quality: protocol of docs/PROTOCOL.md (sources: the 4 temporal neighbours).

@@ -3,6 +3,7 @@
 // frame's depth preview and cost map, the files `urbanmvs view` shows beside the map.
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,6 +85,35 @@ TEST(ReconstructCommand, WithoutPreviewsWritesNone) {
   EXPECT_TRUE(fs::exists(out + "/run.txt"));
   EXPECT_FALSE(fs::exists(out + "/preview"));
   EXPECT_FALSE(fs::exists(out + "/cost"));
+}
+
+TEST(ReconstructCommand, TimelineWritesAChromeTraceAndPrintsTheStages) {
+  const Files& f = StreetFiles();
+  const std::string out = f.dir + "/map_timeline", trace = f.dir + "/trace.json";
+  std::string printed;
+  ASSERT_EQ(Reconstruct({f.street, "--config", f.config, "--out", out, "--frames", "0:2",
+                         "--timeline", trace, "--quiet"},
+                        &printed),
+            0);
+  EXPECT_NE(printed.find("timeline: " + trace), std::string::npos) << printed;
+  EXPECT_NE(printed.find("photometric"), std::string::npos) << printed;
+  std::ifstream in(trace);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("{\"displayTimeUnit\"", 0), 0u) << text.substr(0, 80);
+  for (const char* name : {"\"load\"", "\"photometric\"", "\"geometric\"", "\"refine\"",
+                           "\"fusion\"", "\"map insert\"", "\"finalize\""})
+    EXPECT_NE(text.find(name), std::string::npos) << name;
+}
+
+TEST(ReconstructCommand, AnUnwritableTimelineStopsBeforeTheRun) {
+  const Files& f = StreetFiles();
+  const std::string out = f.dir + "/map_bad_timeline";
+  const std::string error = urbanmvs::testing::CommandError<InputError>(
+      RunReconstruct, "reconstruct",
+      {f.street, "--config", f.config, "--out", out, "--timeline", f.dir + "/no/such/dir/t.json"});
+  EXPECT_NE(error.find("no/such/dir/t.json: cannot open the timeline file"), std::string::npos)
+      << error;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -1,2 +1,2 @@
-urbanmvs_add_test(core_test SOURCES camera_test.cc image_test.cc pose_test.cc parallel_test.cc
+urbanmvs_add_test(core_test SOURCES camera_test.cc image_test.cc pose_test.cc parallel_test.cc timeline_test.cc
   DEPS urbanmvs::core)

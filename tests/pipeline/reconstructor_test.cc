@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "test_data.h"
@@ -104,6 +107,47 @@ TEST(ReconstructorTest, CallbacksSeeEveryFrameInOrderAndEveryFusedPoint) {
   EXPECT_EQ(back.refine.num_iterations, 10);
   EXPECT_EQ(back.seeds->name(), "none");
   EXPECT_EQ(ReadMap(dir).size(), report.tiles);
+}
+
+// Every stage of every frame is on the timeline once, on the thread that ran it, and the span of a
+// frame's stages end before that frame is fused.
+TEST(ReconstructorTest, TheTimelineHoldsEveryStageOfEveryFrame) {
+  const std::string dir = testing::TempDir("reconstructor_timeline");
+  Timeline timeline;
+  ReconstructCallbacks callbacks;
+  callbacks.timeline = &timeline;
+  const ReconstructReport report =
+      Reconstructor(SmallRun()).Run(Street(), dir, "street", false, callbacks);
+  ASSERT_TRUE(report.complete);
+  std::map<std::string, std::vector<int>> frames_of;  // span name -> frames, in the order recorded
+  std::map<int, double> output_end, fusion_begin;
+  for (const Timeline::Entry& e : timeline.Entries()) {
+    EXPECT_LE(e.begin, e.end) << e.name;
+    frames_of[e.name].push_back(e.frame);
+    if (std::string(e.name) == "output") output_end[e.frame] = e.end;
+    if (std::string(e.name) == "fusion" && !fusion_begin.count(e.frame))
+      fusion_begin[e.frame] = e.begin;
+  }
+  // Two levels: initialize, photometric, planar, geometric and refine once per frame and level.
+  for (const char* name : {"initialize", "photometric", "planar", "geometric", "refine"})
+    EXPECT_EQ(frames_of[name].size(), 14u) << name;
+  for (const char* name : {"load", "output", "retire"}) {
+    std::vector<int> frames = frames_of[name];
+    std::sort(frames.begin(), frames.end());
+    EXPECT_EQ(frames, (std::vector<int>{0, 1, 2, 3, 4, 5, 6})) << name;
+  }
+  EXPECT_EQ(frames_of["retire"], (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));  // in frame order
+  EXPECT_GE(frames_of["fusion"].size(), 7u);
+  EXPECT_FALSE(frames_of["map insert"].empty());
+  EXPECT_EQ(frames_of["checkpoint"].size(), 3u);  // every 2 frames of 7
+  EXPECT_EQ(frames_of["finalize"].size(), 1u);
+  for (const auto& [frame, end] : output_end) {
+    ASSERT_TRUE(fusion_begin.count(frame)) << frame;
+    EXPECT_LE(end, fusion_begin[frame]) << frame;
+  }
+  const std::string summary = timeline.Summary();
+  EXPECT_NE(summary.find("photometric"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("busy per thread"), std::string::npos) << summary;
 }
 
 TEST(ReconstructorTest, ACancelledRunResumesToTheSameMap) {

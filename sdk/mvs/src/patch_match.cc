@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "backend.h"
@@ -121,6 +122,7 @@ struct PatchMatch::Impl {
   PatchMatchOptions options;
   std::unique_ptr<internal::Backend> backend;
   LevelRefiner* refiner = nullptr;
+  Timeline* timeline = nullptr;
   PatchMatchStats stats;
   std::mutex stats_mutex;
 
@@ -146,6 +148,21 @@ struct PatchMatch::Impl {
     std::lock_guard<std::mutex> lock(stats_mutex);
     stats.*field += seconds;
   }
+
+  // One step of a stage: its time goes to a field of the statistics and, as a span, to the
+  // timeline.
+  class StepClock {
+   public:
+    StepClock(Impl& m, double PatchMatchStats::*field, const char* name, int frame, int level)
+        : m_(m), field_(field), span_(m.timeline, name, frame, level) {}
+    ~StepClock() { m_.AddTime(field_, timer_.Seconds()); }
+
+   private:
+    Impl& m_;
+    double PatchMatchStats::*field_;
+    Timer timer_;
+    Timeline::Span span_;
+  };
 
   int RightKey(int frame) const { return static_cast<int>(info.size()) + frame; }
 
@@ -253,16 +270,16 @@ struct PatchMatch::Impl {
   void RunStageImpl(int frame, int stage_index, int worker, const SeedFunction& seed_fn) {
     const Stage& stage = plan.stages[stage_index];
     if (stage.kind == Stage::kLoad) {
-      Timer timer;
+      const StepClock clock(*this, &PatchMatchStats::load, "load", frame, -1);
       Load(frame, seed_fn);
-      AddTime(&PatchMatchStats::load, timer.Seconds());
       return;
     }
     const LevelTask task = MakeTask(frame, stage.level, worker);
     const int coarsest = options.num_scales - 1;
     impl::PassParams pass = BasePass();
     if (stage.kind == Stage::kPhotometric) {
-      Timer timer;
+      std::optional<StepClock> clock;
+      clock.emplace(*this, &PatchMatchStats::initialize, "initialize", frame, stage.level);
       std::vector<float> depth, normal;
       std::vector<impl::Plane> seed_planes;
       {
@@ -297,17 +314,16 @@ struct PatchMatch::Impl {
             stage.level == coarsest ? impl::kMaxCost + 1.f : options.support_cost_threshold);
       }
       backend->Synchronize(task);
-      AddTime(&PatchMatchStats::initialize, timer.Seconds());
 
-      timer.Restart();
+      clock.emplace(*this, &PatchMatchStats::photometric, "photometric", frame, stage.level);
       pass.iteration = 0;
       backend->Iterate(task, pass, options.num_photo_iterations, -1);
       if (stage.level != coarsest) backend->RestoreDetails(task, options.detail_margin);
       backend->Synchronize(task);
-      AddTime(&PatchMatchStats::photometric, timer.Seconds());
+      clock.reset();
 
       if (options.num_planar_iterations > 0) {
-        timer.Restart();
+        const StepClock planar(*this, &PatchMatchStats::planar, "planar", frame, stage.level);
         const auto support =
             backend->SupportPoints(task, options.support_cell_size, options.support_cost_threshold);
         const auto priors =
@@ -318,31 +334,28 @@ struct PatchMatch::Impl {
         backend->Iterate(task, pass, options.num_planar_iterations, -1);
         backend->ClearPriors(task);
         backend->Synchronize(task);
-        AddTime(&PatchMatchStats::planar, timer.Seconds());
       }
     } else {
-      Timer timer;
+      const StepClock clock(*this, &PatchMatchStats::geometric, "geometric", frame, stage.level);
       pass.iteration = options.num_photo_iterations + options.num_planar_iterations +
                        (stage.geom_index - 1) * options.geom_pass_iterations;
       pass.geometric = true;
       pass.consistency = options.depth_normal_consistency;
       backend->Iterate(task, pass, options.geom_pass_iterations, stage_index - 1);
       backend->Synchronize(task);
-      AddTime(&PatchMatchStats::geometric, timer.Seconds());
     }
 
     if (stage.ends_level && options.refine && refiner != nullptr) {
-      Timer timer;
+      const StepClock clock(*this, &PatchMatchStats::refine, "refine", frame, stage.level);
       backend->Refine(task, *refiner);
       backend->Synchronize(task);
-      AddTime(&PatchMatchStats::refine, timer.Seconds());
     }
     if (stage.publish) {
       backend->Publish(task, stage_index);
       backend->Synchronize(task);
     }
     if (stage_index + 1 == static_cast<int>(plan.stages.size())) {
-      Timer timer;
+      const StepClock clock(*this, &PatchMatchStats::output, "output", frame, stage.level);
       DepthNormalMaps maps = backend->Download(task);
       SeedMap fallback;
       {
@@ -365,7 +378,6 @@ struct PatchMatch::Impl {
       }
       std::lock_guard<std::mutex> lock(state_mutex);
       results[frame] = std::move(maps);
-      AddTime(&PatchMatchStats::output, timer.Seconds());
     }
   }
 
@@ -384,7 +396,10 @@ struct PatchMatch::Impl {
                         GreyPyramid(source->LoadRight(frame), options.num_scales, "right "), {});
     }
     SeedMap s;
-    if (seed_fn) s = seed_fn(frame, f);
+    if (seed_fn) {
+      const Timeline::Span span(timeline, "seeds", frame);
+      s = seed_fn(frame, f);
+    }
     if (!s.empty() && !s.depth.SameShape(f.image)) {
       throw std::invalid_argument(StrCat("frame ", f.index, ": seed map is ", s.depth.width(), "x",
                                          s.depth.height(), ", image is ", f.image.width(), "x",
@@ -416,6 +431,7 @@ PatchMatch::PatchMatch(const PatchMatchOptions& options) : impl_(std::make_uniqu
 PatchMatch::~PatchMatch() = default;
 
 void PatchMatch::SetRefiner(LevelRefiner* refiner) { impl_->refiner = refiner; }
+void PatchMatch::SetTimeline(Timeline* timeline) { impl_->timeline = timeline; }
 const PatchMatchStats& PatchMatch::stats() const { return impl_->stats; }
 const PatchMatchOptions& PatchMatch::options() const { return impl_->options; }
 
@@ -452,6 +468,7 @@ void PatchMatch::Run(const FrameSource& frames, const ResultCallback& on_result,
   cb.run = [&](int frame, int stage, int worker) { m.RunStage(frame, stage, worker, seed_fn); };
   cb.unpublish = [&](int frame, int stage) { m.backend->Unpublish(frame, stage); };
   cb.retire = [&](int frame) {
+    const Timeline::Span span(m.timeline, "retire", frame);
     DepthNormalMaps maps;
     {
       std::lock_guard<std::mutex> lock(m.state_mutex);

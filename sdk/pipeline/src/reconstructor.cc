@@ -105,6 +105,7 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
     for (fusion::FusedBatch& b : batches) {
       report.points += b.cloud.size();
       if (callbacks.on_points) callbacks.on_points(b.cloud);
+      const Timeline::Span span(callbacks.timeline, "map insert", b.frame);
       tile_map.Insert(b.cloud);
     }
   };
@@ -122,19 +123,25 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
             const int frame = first + i;
             if (frame < resume_from) return;
             if (callbacks.on_depth) callbacks.on_depth(frame, maps);
-            insert(fusion.Push(frame, part.frames[i], std::move(maps)));
+            std::vector<fusion::FusedBatch> batches;
+            {
+              const Timeline::Span span(callbacks.timeline, "fusion", frame);
+              batches = fusion.Push(frame, part.frames[i], std::move(maps));
+            }
+            insert(std::move(batches));
             ++report.fused_frames;
             if (callbacks.on_progress) callbacks.on_progress(report.fused_frames, to_fuse);
             // Read after on_progress, so that a cancel from there takes effect at this frame.
             const bool cancel =
                 frame + 1 < n && callbacks.cancel != nullptr && callbacks.cancel->load();
             if (cancel || (frame + 1) % options_.checkpoint_every == 0) {
+              const Timeline::Span span(callbacks.timeline, "checkpoint", frame);
               tile_map.Checkpoint(frame + 1, fusion.SaveState());
               if (++checkpoints == exit_after_checkpoint) std::_Exit(75);
             }
             if (cancel) throw Cancelled{};
           },
-          &report.patch_match);
+          &report.patch_match, callbacks.timeline);
     } catch (const Cancelled&) {
       report.cancelled = true;
     }
@@ -147,7 +154,15 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
     report.tiles = tile_map.Tiles().size();
     return report;
   }
-  insert(fusion.Finish());
+  {
+    std::vector<fusion::FusedBatch> batches;
+    {
+      const Timeline::Span span(callbacks.timeline, "fusion", n - 1);
+      batches = fusion.Finish();
+    }
+    insert(std::move(batches));
+  }
+  const Timeline::Span finalize(callbacks.timeline, "finalize");
   if (resume_from < n && report.patch_match.frames == 0) {
     throw InputError(source, NothingReconstructed(options_.patch_match, n - resume_from));
   }
@@ -166,8 +181,9 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
 
 void Reconstructor::Estimate(const Sequence& sequence,
                              const mvs::PatchMatch::ResultCallback& on_maps,
-                             mvs::PatchMatchStats* stats) const {
+                             mvs::PatchMatchStats* stats, Timeline* timeline) const {
   mvs::PatchMatch patch_match(options_.patch_match);
+  patch_match.SetTimeline(timeline);
   std::unique_ptr<refine::GraphRefiner> refiner;
   if (options_.patch_match.refine) {
     refiner = std::make_unique<refine::GraphRefiner>(options_.refine);

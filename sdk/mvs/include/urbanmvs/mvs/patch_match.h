@@ -20,6 +20,7 @@
 
 #include "urbanmvs/core/maps.h"
 #include "urbanmvs/core/sequence.h"
+#include "urbanmvs/core/timeline.h"
 #include "urbanmvs/mvs/level_refiner.h"
 #include "urbanmvs/mvs/patch_match_options.h"
 
@@ -58,6 +59,9 @@ class PatchMatch {
 
   // The refiner of the `Ref` stage (not owned). Without one, options.refine is ignored.
   void SetRefiner(LevelRefiner* refiner);
+  // Records every stage of every frame (load, seeds, initialize, photometric, planar, geometric,
+  // refine, output, retire) on the thread that ran it (not owned; null: no record).
+  void SetTimeline(Timeline* timeline);
 
   // Reconstructs every frame of `frames`. Source views come from the same FrameSource.
   void Run(const FrameSource& frames, const ResultCallback& on_result,

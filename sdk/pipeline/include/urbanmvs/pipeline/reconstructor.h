@@ -24,6 +24,7 @@
 #include "urbanmvs/core/maps.h"
 #include "urbanmvs/core/point_cloud.h"
 #include "urbanmvs/core/sequence.h"
+#include "urbanmvs/core/timeline.h"
 #include "urbanmvs/map/tile_map.h"
 #include "urbanmvs/mvs/patch_match.h"
 #include "urbanmvs/pipeline/reconstruct_options.h"
@@ -45,6 +46,9 @@ struct ReconstructCallbacks {
   // Read after each frame: once true, the run checkpoints the map at that frame and returns with
   // ReconstructReport::cancelled set (a resumed run continues from there).
   const std::atomic<bool>* cancel = nullptr;
+  // Records the run's stages per thread (PatchMatch's, and fusion, map insert and checkpoint),
+  // for Timeline::WriteChromeTrace (not owned; null: no record).
+  Timeline* timeline = nullptr;
 };
 
 struct ReconstructReport {
@@ -89,8 +93,9 @@ class Reconstructor {
   // maps handed to `on_maps` in frame order (positions in `sequence`), for a program that fuses
   // elsewhere (a rank of a distributed run). An exception of `on_maps` stops the run and
   // propagates; `stats`, if given, then holds PatchMatch's statistics of the frames done.
+  // `timeline`, if given, records the stages (PatchMatch::SetTimeline).
   void Estimate(const Sequence& sequence, const mvs::PatchMatch::ResultCallback& on_maps,
-                mvs::PatchMatchStats* stats = nullptr) const;
+                mvs::PatchMatchStats* stats = nullptr, Timeline* timeline = nullptr) const;
 
   const ReconstructOptions& options() const { return options_; }
 
