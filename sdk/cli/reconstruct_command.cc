@@ -30,6 +30,7 @@ namespace {
 const char kUsage[] =
     "usage: urbanmvs reconstruct [DATASET] --out MAP_DIR [--config FILE] [--frames A:B]\n"
     "                            [--backend cpu|cuda] [--seeds PROVIDER] [--previews] [--resume]\n"
+    "                            [--checkpoint-seconds S] [--checkpoint-every N]\n"
     "                            [--timeline FILE] [--quiet]\n"
     "\n"
     "Reconstructs a dense 3D map: seeds (config seeds.provider) -> PatchMatch MVS with the\n"
@@ -48,7 +49,9 @@ const char kUsage[] =
 }  // namespace
 
 int RunReconstruct(int argc, char** argv) {
-  const Args args(argc, argv, {"out", "config", "frames", "backend", "seeds", "timeline"},
+  const Args args(argc, argv,
+                  {"out", "config", "frames", "backend", "seeds", "timeline", "checkpoint-seconds",
+                   "checkpoint-every"},
                   {"previews", "resume", "quiet"});
   if (args.Help()) {
     std::cout
@@ -58,6 +61,10 @@ int RunReconstruct(int argc, char** argv) {
            "\n                    pixel), as `urbanmvs depth` does, for `urbanmvs view`\n"
            "  --resume          continue an interrupted run in MAP_DIR (no point is added "
            "twice)\n"
+           "  --checkpoint-seconds S  checkpoint the map (what --resume continues) at the first\n"
+           "                    frame S seconds or more after the last checkpoint (default 30;\n"
+           "                    0 = not by time)\n"
+           "  --checkpoint-every N  and every N frames (default 0 = not by count)\n"
            "  --timeline FILE   write what each thread did when (every stage of every frame,\n"
            "                    fusion, map inserts, checkpoints) as a Chrome trace for Perfetto\n"
            "                    or chrome://tracing, and print the time per stage\n"
@@ -72,6 +79,8 @@ int RunReconstruct(int argc, char** argv) {
 #ifdef URBANMVS_CLI_WITH_EXPORT
   if (std::string error; !s.export_options.Check(&error)) FailOptions(s.config, "export", error);
 #endif
+  s.options.checkpoint_seconds = args.GetDouble("checkpoint-seconds", s.options.checkpoint_seconds);
+  s.options.checkpoint_every = args.GetInt("checkpoint-every", s.options.checkpoint_every);
   pipeline::Reconstructor reconstructor(s.options);
 
   Timer total;

@@ -166,7 +166,8 @@ TEST_F(MpiReconstructTest, AKilledAndResumedReconstructionGivesTheSameMap) {
   const Result single = Shell(cli + Flags(Out("uninterrupted")));
   ASSERT_EQ(single.exit_code, 0) << single.output;
   const Result killed =
-      Shell("URBANMVS_TEST_EXIT_AFTER_CHECKPOINT=1 " + cli + Flags(Out("resumed")));
+      Shell("URBANMVS_TEST_EXIT_AFTER_CHECKPOINT=1 " + cli + Flags(Out("resumed")) +
+            " --checkpoint-every 10 --checkpoint-seconds 0");
   ASSERT_EQ(killed.exit_code, 75) << killed.output;
   {
     const map::MapReader partial(Out("resumed"));

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -45,6 +46,7 @@ ReconstructOptions SmallRun() {
   o.refine.num_iterations = 10;
   o.fusion.num_threads = 1;
   o.checkpoint_every = 2;
+  o.checkpoint_seconds = 0;  // by count only: the same checkpoints on any machine
   return o;
 }
 
@@ -141,6 +143,13 @@ TEST(ReconstructorTest, TheTimelineHoldsEveryStageOfEveryFrame) {
   EXPECT_FALSE(frames_of["map insert"].empty());
   EXPECT_EQ(frames_of["checkpoint"].size(), 3u);  // every 2 frames of 7
   EXPECT_EQ(frames_of["finalize"].size(), 1u);
+  // The map side runs on a thread of its own, apart from PatchMatch's.
+  int patch_match_thread = -1, map_thread = -1;
+  for (const Timeline::Entry& e : timeline.Entries()) {
+    if (std::string(e.name) == "photometric") patch_match_thread = e.thread;
+    if (std::string(e.name) == "checkpoint") map_thread = e.thread;
+  }
+  EXPECT_NE(patch_match_thread, map_thread);
   for (const auto& [frame, end] : output_end) {
     ASSERT_TRUE(fusion_begin.count(frame)) << frame;
     EXPECT_LE(end, fusion_begin[frame]) << frame;
@@ -182,6 +191,28 @@ TEST(ReconstructorTest, ACancelledRunResumesToTheSameMap) {
   EXPECT_GT(ExpectSameMap(ReadMap(parts), ReadMap(whole)), 1000);
 }
 
+// An error of the map side (a callback here; a full disk in practice) stops the run with that error
+// and leaves the map of the last checkpoint.
+TEST(ReconstructorTest, AnErrorOfTheMapSideStopsTheRun) {
+  const std::string dir = testing::TempDir("reconstructor_map_error");
+  ReconstructCallbacks callbacks;
+  int fused = 0;
+  callbacks.on_progress = [&](int done, int) {
+    fused = done;
+    if (done == 3) throw std::runtime_error("the map side failed");
+  };
+  try {
+    Reconstructor(SmallRun()).Run(Street(), dir, "street", false, callbacks);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "the map side failed");
+  }
+  EXPECT_EQ(fused, 3);
+  const map::MapReader reader(dir);
+  EXPECT_FALSE(reader.complete());
+  EXPECT_EQ(reader.next_frame(), 2);  // the checkpoint after frame 1 (every 2 frames)
+}
+
 TEST(ReconstructorTest, BadOptionsNameTheSectionAndTheKey) {
   ReconstructOptions o = SmallRun();
   o.fusion.min_views = 0;
@@ -192,7 +223,10 @@ TEST(ReconstructorTest, BadOptionsNameTheSectionAndTheKey) {
     EXPECT_NE(std::string(e.what()).find("fusion.min_views"), std::string::npos) << e.what();
   }
   o = SmallRun();
-  o.checkpoint_every = 0;
+  o.checkpoint_every = -1;
+  EXPECT_THROW(Reconstructor{o}, std::invalid_argument);
+  o = SmallRun();
+  o.checkpoint_seconds = std::nan("");
   EXPECT_THROW(Reconstructor{o}, std::invalid_argument);
 }
 

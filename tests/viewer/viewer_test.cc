@@ -73,6 +73,7 @@ pipeline::ReconstructOptions SmallRun() {
   o.refine.num_iterations = 10;
   o.fusion.num_threads = 1;
   o.checkpoint_every = 2;
+  o.checkpoint_seconds = 0;
   return o;
 }
 

@@ -14,8 +14,12 @@ bool ReconstructOptions::Check(std::string* section, std::string* error) const {
   if (!refine.Check(error)) return fail("refine");
   if (!fusion.Check(error)) return fail("fusion");
   if (!map.Check(error)) return fail("map");
-  if (checkpoint_every < 1) {
-    *error = StrCat("checkpoint_every: must be >= 1 (is ", checkpoint_every, ")");
+  if (checkpoint_every < 0) {
+    *error = StrCat("checkpoint_every: must be >= 0 (is ", checkpoint_every, ")");
+    return fail("pipeline");
+  }
+  if (!(checkpoint_seconds >= 0)) {
+    *error = StrCat("checkpoint_seconds: must be >= 0 (is ", checkpoint_seconds, ")");
     return fail("pipeline");
   }
   return true;

@@ -8,9 +8,11 @@
 #include <utility>
 #include <vector>
 
+#include "map_worker.h"
 #include "run_identity.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
+#include "urbanmvs/core/timer.h"
 #include "urbanmvs/fusion/streaming_fusion.h"
 #include "urbanmvs/io/dataset.h"
 #include "urbanmvs/io/file_io.h"
@@ -26,6 +28,11 @@ namespace {
 // Unwinds PatchMatch::Run from the result callback (its scheduler rethrows a callback's exception
 // once every worker has stopped) when the caller cancels.
 struct Cancelled {};
+
+// Finished frames that may wait for the map side: enough to keep PatchMatch's workers going while
+// a checkpoint writes, few enough to bound the memory (each holds its depth, normal and cost
+// maps).
+constexpr int kQueuedFrames = 4;
 
 ReconstructOptions Checked(ReconstructOptions options) {
   options.refine.backend = options.patch_match.backend;  // the refiner works on PatchMatch's maps
@@ -114,34 +121,44 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
   const char* exit_hook = std::getenv("URBANMVS_TEST_EXIT_AFTER_CHECKPOINT");
   const int exit_after_checkpoint = exit_hook != nullptr ? std::atoi(exit_hook) : 0;
   int checkpoints = 0;
+  Timer since_checkpoint;
   const int to_fuse = n - resume_from;
+  // The map side of each frame, on the map worker's thread.
+  auto fuse_frame = [&](int frame, DepthNormalMaps&& maps) {
+    if (callbacks.on_depth) callbacks.on_depth(frame, maps);
+    std::vector<fusion::FusedBatch> batches;
+    {
+      const Timeline::Span span(callbacks.timeline, "fusion", frame);
+      batches = fusion.Push(frame, part.frames[frame - first], std::move(maps));
+    }
+    insert(std::move(batches));
+    ++report.fused_frames;
+    if (callbacks.on_progress) callbacks.on_progress(report.fused_frames, to_fuse);
+    // Read after on_progress, so that a cancel from there takes effect at this frame.
+    const bool cancel = frame + 1 < n && callbacks.cancel != nullptr && callbacks.cancel->load();
+    const bool every =
+        options_.checkpoint_every > 0 && (frame + 1) % options_.checkpoint_every == 0;
+    const bool due = options_.checkpoint_seconds > 0 && frame + 1 < n &&
+                     since_checkpoint.Seconds() >= options_.checkpoint_seconds;
+    if (cancel || every || due) {
+      const Timeline::Span span(callbacks.timeline, "checkpoint", frame);
+      tile_map.Checkpoint(frame + 1, fusion.SaveState());
+      since_checkpoint.Restart();
+      if (++checkpoints == exit_after_checkpoint) std::_Exit(75);
+    }
+    if (cancel) throw Cancelled{};
+  };
   if (first < n && resume_from < n) {
     try {
+      internal::MapWorker map_worker(fuse_frame, kQueuedFrames);
       Estimate(
           part,
           [&](int i, DepthNormalMaps&& maps) {
             const int frame = first + i;
-            if (frame < resume_from) return;
-            if (callbacks.on_depth) callbacks.on_depth(frame, maps);
-            std::vector<fusion::FusedBatch> batches;
-            {
-              const Timeline::Span span(callbacks.timeline, "fusion", frame);
-              batches = fusion.Push(frame, part.frames[i], std::move(maps));
-            }
-            insert(std::move(batches));
-            ++report.fused_frames;
-            if (callbacks.on_progress) callbacks.on_progress(report.fused_frames, to_fuse);
-            // Read after on_progress, so that a cancel from there takes effect at this frame.
-            const bool cancel =
-                frame + 1 < n && callbacks.cancel != nullptr && callbacks.cancel->load();
-            if (cancel || (frame + 1) % options_.checkpoint_every == 0) {
-              const Timeline::Span span(callbacks.timeline, "checkpoint", frame);
-              tile_map.Checkpoint(frame + 1, fusion.SaveState());
-              if (++checkpoints == exit_after_checkpoint) std::_Exit(75);
-            }
-            if (cancel) throw Cancelled{};
+            if (frame >= resume_from) map_worker.Push(frame, std::move(maps));
           },
           &report.patch_match, callbacks.timeline);
+      map_worker.Finish();
     } catch (const Cancelled&) {
       report.cancelled = true;
     }

@@ -32,17 +32,22 @@ struct ReconstructOptions {
   // The seed provider (seeds.provider and its section seeds.<name>); null = no seeds. Shared by
   // copies of the options: a provider keeps what it prepared for a sequence.
   std::shared_ptr<sensors::SeedProvider> seeds;
-  // Frames between two checkpoints of the map: what an interrupted run resumes from.
-  int checkpoint_every = 10;
+  // When the map is checkpointed (what an interrupted run resumes from): at the first frame that
+  // ends checkpoint_seconds or more after the last checkpoint (0 = not by time), and every
+  // checkpoint_every frames (0 = not by count). A checkpoint writes the fusion window and the
+  // changed tiles, which on a GPU takes as long as several frames: by time, its share of a run is
+  // the same at any frame rate.
+  double checkpoint_seconds = 30;
+  int checkpoint_every = 0;
 
   // Checks every stage's options. On failure *section names the stage ("patch_match", ...,
-  // "pipeline" for checkpoint_every) and *error its Check() message ("key: problem").
+  // "pipeline" for the checkpoint interval) and *error its Check() message ("key: problem").
   bool Check(std::string* section, std::string* error) const;
 };
 
 // The config sections of the stages (io::Config::Read("", &options) reads them all,
-// io::ConfigWriter::Add("", options) writes them); the seed provider and checkpoint_every are not
-// among them.
+// io::ConfigWriter::Add("", options) writes them); the seed provider and the checkpoint interval
+// are not among them.
 template <class V>
 void VisitFields(ReconstructOptions& o, V& v) {
   v.Section("dataset", o.dataset);

@@ -31,9 +31,9 @@
 
 namespace urbanmvs::pipeline {
 
-// Called one at a time and in frame order, from the thread that finishes the frame (the caller's
-// on the CPU backend, one of PatchMatch's workers with CUDA streams). `frame` is the position in
-// the sequence.
+// Called one at a time and in frame order, from the run's map thread (fusion, the tile map and
+// checkpoints run there, apart from PatchMatch's workers). `frame` is the position in the sequence.
+// An exception of a callback stops the run and propagates from Run.
 struct ReconstructCallbacks {
   // After each frame is fused: frames done by this run and the frames it has to do.
   std::function<void(int done, int total)> on_progress;
