@@ -10,8 +10,10 @@ else()
   list(APPEND mvs_sources src/cuda_unavailable.cc)
 endif()
 # The CPU backend's window loops hold comparisons that could raise FP exceptions on a NaN; without
-# trap semantics the compiler turns them into vector selects (the results are the same).
-set_source_files_properties(src/cpu/cpu_backend.cc PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# trap semantics the compiler turns them into vector selects (the results are the same). No FP
+# contraction: the x86-64-v3 copy of its row loop (core/cpu_clones.h) rounds like the baseline one.
+set_source_files_properties(src/cpu/cpu_backend.cc PROPERTIES COMPILE_OPTIONS
+  "-fno-trapping-math;-ffp-contract=off")
 urbanmvs_add_library(mvs SOURCES ${mvs_sources} PUBLIC_DEPS urbanmvs::core PRIVATE_DEPS urbanmvs::gpu)
 if(URBANMVS_HAVE_CUDA)
   # The exact kernel set: no fused multiply-adds, so it rounds exactly like the CPU reference (hd/math.h).

@@ -9,3 +9,6 @@ else()
 endif()
 urbanmvs_add_library(refine SOURCES ${refine_sources} PUBLIC_DEPS urbanmvs::core urbanmvs::mvs
   PRIVATE_DEPS urbanmvs::gpu)
+# No FP contraction: the x86-64-v3 copy of the solver's row loops (core/cpu_clones.h) rounds like the
+# baseline one.
+set_source_files_properties(src/cpu/cpu_solver.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

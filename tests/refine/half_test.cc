@@ -38,6 +38,29 @@ TEST(Half, EveryHalfRoundTrips) {
   EXPECT_EQ(HalfToFloat(0xc000), -2.f);
 }
 
+uint32_t ToBits(float f) {
+  uint32_t b;
+  std::memcpy(&b, &f, sizeof(b));
+  return b;
+}
+
+// Every half decodes to the value its fields define, bit for bit (NaNs keep their payload).
+TEST(Half, EveryHalfDecodesToItsDefinition) {
+  for (uint32_t h = 0; h < 65536; ++h) {
+    const uint32_t e = (h >> 10) & 31u, m = h & 0x3ffu;
+    const float sign = (h & 0x8000u) ? -1.f : 1.f;
+    float expected;
+    if (e == 0) {
+      expected = sign * std::ldexp(static_cast<float>(m), -24);
+    } else if (e == 31) {
+      expected = FromBits((h & 0x8000u) << 16 | 0x7f800000u | m << 13);
+    } else {
+      expected = sign * std::ldexp(1.f + static_cast<float>(m) / 1024.f, static_cast<int>(e) - 15);
+    }
+    ASSERT_EQ(ToBits(HalfToFloat(static_cast<uint16_t>(h))), ToBits(expected)) << h;
+  }
+}
+
 // The nearest half by brute force among the two halves around f (ties: even mantissa).
 uint16_t NearestHalf(float f) {
   const float a = std::fabs(f);

@@ -8,10 +8,31 @@
 #include "impl/graph_impl.h"
 #include "impl/solver_impl.h"
 #include "solver.h"
+#include "urbanmvs/core/cpu_clones.h"
 #include "urbanmvs/core/parallel.h"
 
 namespace urbanmvs::refine::internal {
 namespace {
+
+// The iterations' row loops, most of a solve's time, in the copies of UMVS_CPU_CLONES: in the
+// x86-64-v3 copy the edges' binary16 conversions are single instructions.
+template <int kSlots>
+void DualRowOf(const impl::LevelView& v, const impl::IterationParams& it, int y) {
+  for (int i = y * v.p.width; i < (y + 1) * v.p.width; ++i) impl::DualUpdate<kSlots>(v, it, i);
+}
+UMVS_CPU_CLONES void DualRow(const impl::LevelView& v, const impl::IterationParams& it, int y) {
+  const int slots = impl::SlotsFor(v.p);
+  if (slots == impl::kSparseSlots) {
+    DualRowOf<impl::kSparseSlots>(v, it, y);
+  } else if (slots == impl::kDefaultSlots) {
+    DualRowOf<impl::kDefaultSlots>(v, it, y);
+  } else {
+    DualRowOf<impl::kMaxDegree>(v, it, y);
+  }
+}
+UMVS_CPU_CLONES void PrimalRow(const impl::LevelView& v, const impl::IterationParams& it, int y) {
+  for (int i = y * v.p.width; i < (y + 1) * v.p.width; ++i) impl::PrimalUpdate(v, it, i);
+}
 
 struct CpuWorkspace {
   int n = 0, degree = 0;
@@ -86,12 +107,12 @@ class CpuSolver final : public Solver {
       stats.edges = total;
       for (int i = 0; i < v.n; ++i) stats.nodes += impl::IsNode(v, i) ? 1 : 0;
     }
-    impl::WithSlots(v.p, [&](auto slots) {
-      for (const impl::IterationParams& it : input.schedule) {
-        rows([&](int i) { impl::DualUpdate<decltype(slots)::value>(v, it, i); });
-        rows([&](int i) { impl::PrimalUpdate(v, it, i); });
-      }
-    });
+    for (const impl::IterationParams& it : input.schedule) {
+      ParallelFor(
+          0, h, [&](int y) { DualRow(v, it, y); }, num_threads_);
+      ParallelFor(
+          0, h, [&](int y) { PrimalRow(v, it, y); }, num_threads_);
+    }
     if (report) stats.final_energy = Energy(v);
     rows([&](int i) { impl::OutputPixel(v, i); });
     Release(std::move(ws));

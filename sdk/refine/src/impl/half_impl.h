@@ -1,7 +1,9 @@
 // IEEE 754 binary16 storage for the refiner's per-edge state (weights and dual variables):
-// conversions that give bit-identical results on the host (software, round to nearest even) and on
-// the device (the hardware conversions), so the CPU reference and the CUDA kernels store exactly
-// the same values.
+// conversions that give bit-identical results on the host and on the device (round to nearest
+// even), so the CPU reference and the CUDA kernels store exactly the same values. On the host
+// they are the compiler's _Float16 where it has one (GCC on x86-64: one F16C instruction in code
+// built for it, such as the CPU solver's cloned row loops, a library call elsewhere), else bit
+// arithmetic and a table.
 #pragma once
 
 #include <cstdint>
@@ -13,11 +15,20 @@
 #include <cuda_fp16.h>
 #endif
 
+#if !defined(__CUDACC__) && defined(__FLT16_MAX__) && defined(__x86_64__)
+#define UMVS_HOST_FLOAT16 1
+#endif
+
 namespace urbanmvs::refine::impl {
 
 UMVS_HD uint16_t FloatToHalf(float f) {
 #if defined(__CUDA_ARCH__)
   return __half_as_ushort(__float2half_rn(f));
+#elif defined(UMVS_HOST_FLOAT16)
+  const _Float16 h = static_cast<_Float16>(f);
+  uint16_t bits;
+  std::memcpy(&bits, &h, sizeof(bits));
+  return bits;
 #else
   uint32_t x;
   std::memcpy(&x, &f, sizeof(x));
@@ -73,6 +84,10 @@ struct HalfTable {
 UMVS_HD float HalfToFloat(uint16_t h) {
 #if defined(__CUDA_ARCH__)
   return __half2float(__ushort_as_half(h));
+#elif defined(UMVS_HOST_FLOAT16)
+  _Float16 value;
+  std::memcpy(&value, &h, sizeof(value));
+  return static_cast<float>(value);
 #else
   static const HalfTable table;
   return table.value[h];
