@@ -44,7 +44,8 @@ uint32_t ToBits(float f) {
   return b;
 }
 
-// Every half decodes to the value its fields define, bit for bit (NaNs keep their payload).
+// Every half decodes to the value its fields define, bit for bit; a NaN to a NaN of its sign (the
+// hardware conversions quiet a signalling one).
 TEST(Half, EveryHalfDecodesToItsDefinition) {
   for (uint32_t h = 0; h < 65536; ++h) {
     const uint32_t e = (h >> 10) & 31u, m = h & 0x3ffu;
@@ -52,8 +53,13 @@ TEST(Half, EveryHalfDecodesToItsDefinition) {
     float expected;
     if (e == 0) {
       expected = sign * std::ldexp(static_cast<float>(m), -24);
+    } else if (e == 31 && m != 0) {
+      const float f = HalfToFloat(static_cast<uint16_t>(h));
+      EXPECT_TRUE(std::isnan(f)) << h;
+      EXPECT_EQ(std::signbit(f), (h & 0x8000u) != 0) << h;
+      continue;
     } else if (e == 31) {
-      expected = FromBits((h & 0x8000u) << 16 | 0x7f800000u | m << 13);
+      expected = sign * std::numeric_limits<float>::infinity();
     } else {
       expected = sign * std::ldexp(1.f + static_cast<float>(m) / 1024.f, static_cast<int>(e) - 15);
     }
