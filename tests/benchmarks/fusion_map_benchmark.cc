@@ -159,9 +159,10 @@ int Run(int argc, char** argv) {
     frame.camera = camera;
     frame.T_world_camera = sim::StreetPose(so, k);
     frame.image = view.image;
+    DepthNormalMaps maps = MapsOf(view, noise, &rng);  // the depth noise is not fusion's time
     render_ms.push_back(t.Milliseconds());
     t.Restart();
-    std::vector<fusion::FusedBatch> batches = fusion.Push(k, frame, MapsOf(view, noise, &rng));
+    std::vector<fusion::FusedBatch> batches = fusion.Push(k, frame, std::move(maps));
     fuse_seconds += t.Seconds();
     fuse_ms.push_back(t.Milliseconds());
     insert(std::move(batches));
