@@ -13,6 +13,7 @@
 #include "reconstruct_setup.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
+#include "urbanmvs/core/memory_usage.h"
 #include "urbanmvs/core/progress.h"
 #include "urbanmvs/core/timeline.h"
 #include "urbanmvs/core/timer.h"
@@ -147,8 +148,9 @@ int RunReconstruct(int argc, char** argv) {
       "input %.1f s, export %.1f s, total %.1f s\n",
       1e3 * st.total / frames_done, stage_seconds > 0 ? 100 * st.refine / stage_seconds : 0.0,
       1e3 * report.fusion_seconds / frames_done, input_seconds, export_seconds, total.Seconds());
-  std::printf("map: %s (export: %s, %zu files)\n", out.string().c_str(),
-              (out / "export").string().c_str(), exported_files);
+  std::printf("map: %s (export: %s, %zu files); peak resident memory %.0f MiB\n",
+              out.string().c_str(), (out / "export").string().c_str(), exported_files,
+              PeakResidentMiB());
   return 0;
 }
 

@@ -21,6 +21,7 @@
 #include "benchmark_main.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
+#include "urbanmvs/core/memory_usage.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/export/map_export.h"
 #include "urbanmvs/fusion/streaming_fusion.h"
@@ -33,15 +34,6 @@ namespace fs = std::filesystem;
 using namespace urbanmvs;
 
 namespace {
-
-// VmRSS of this process, MiB (Linux /proc).
-double ResidentMiB() {
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return 0;
-}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;

@@ -84,6 +84,28 @@ TEST(Timeline, WritesAChromeTrace) {
   EXPECT_EQ(text.substr(text.size() - 4), "\n]}\n");
 }
 
+TEST(Timeline, CountersBecomeCounterTracksAndSummaryLines) {
+  Timeline timeline;
+  timeline.Add("stage", 0, -1, 0.0, 1.0);
+  for (double v : {300.0, 250.0, 420.0, 410.0}) timeline.Count("resident MiB", v);
+  const std::vector<Timeline::Sample> samples = timeline.Samples();
+  ASSERT_EQ(samples.size(), 4u);
+  EXPECT_STREQ(samples[2].name, "resident MiB");
+  EXPECT_EQ(samples[2].value, 420.0);
+  EXPECT_LE(samples[0].time, samples[3].time);
+  const std::string s = timeline.Summary();
+  EXPECT_NE(s.find("resident MiB: first 300, lowest 250, highest 420, last 410"), std::string::npos)
+      << s;
+  const std::string path = ::testing::TempDir() + "/timeline_counter_test.json";
+  timeline.WriteChromeTrace(path);
+  const std::string text = ReadAll(path);
+  EXPECT_EQ(Count(text, "\"ph\":\"C\""), 4u) << text;
+  EXPECT_NE(text.find("\"name\":\"resident MiB\",\"ph\":\"C\",\"pid\":1,\"ts\":"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\"args\":{\"value\":420}}"), std::string::npos) << text;
+}
+
 TEST(Timeline, AnUnwritablePathNamesTheFile) {
   Timeline timeline;
   timeline.Add("x", 0, -1, 0, 1);

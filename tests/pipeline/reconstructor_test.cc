@@ -154,6 +154,13 @@ TEST(ReconstructorTest, TheTimelineHoldsEveryStageOfEveryFrame) {
     ASSERT_TRUE(fusion_begin.count(frame)) << frame;
     EXPECT_LE(end, fusion_begin[frame]) << frame;
   }
+  // The resident memory after each fused frame.
+  const std::vector<Timeline::Sample> samples = timeline.Samples();
+  ASSERT_EQ(samples.size(), 7u);
+  for (const Timeline::Sample& c : samples) {
+    EXPECT_STREQ(c.name, "resident MiB");
+    EXPECT_GT(c.value, 1.0);
+  }
   const std::string summary = timeline.Summary();
   EXPECT_NE(summary.find("photometric"), std::string::npos) << summary;
   EXPECT_NE(summary.find("busy per thread"), std::string::npos) << summary;

@@ -48,6 +48,17 @@ void Timeline::Add(const char* name, int frame, int level, double begin, double 
   entries_.push_back(e);
 }
 
+void Timeline::Count(const char* name, double value) {
+  const double now = Now();
+  std::lock_guard<std::mutex> lock(mutex_);
+  samples_.push_back({name, now, value});
+}
+
+std::vector<Timeline::Sample> Timeline::Samples() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return samples_;
+}
+
 std::vector<Timeline::Entry> Timeline::Entries() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return entries_;
@@ -97,6 +108,13 @@ void Timeline::WriteChromeTrace(const std::string& path) const {
     if (e.frame >= 0) os << "\"frame\":" << e.frame;
     if (e.level >= 0) os << (e.frame >= 0 ? "," : "") << "\"level\":" << e.level;
     os << "}}";
+    first = false;
+  }
+  for (const Sample& c : Samples()) {
+    std::snprintf(buf, sizeof(buf), "\"ts\":%.1f,\"args\":{\"value\":%.6g}}", 1e6 * c.time,
+                  c.value);
+    os << (first ? "" : ",\n") << "{\"name\":" << JsonString(c.name) << ",\"ph\":\"C\",\"pid\":1,"
+       << buf;
     first = false;
   }
   os << "\n]}\n";
@@ -164,6 +182,25 @@ std::string Timeline::Summary() const {
     os << buf;
   }
   os << "\n";
+  struct Range {
+    double first = 0, low = 0, high = 0, last = 0;
+  };
+  std::map<std::string, Range> ranges;
+  std::vector<std::string> counters;
+  for (const Sample& c : Samples()) {
+    auto [it, added] = ranges.try_emplace(c.name, Range{c.value, c.value, c.value, c.value});
+    if (added) counters.emplace_back(c.name);
+    Range& r = it->second;
+    r.low = std::min(r.low, c.value);
+    r.high = std::max(r.high, c.value);
+    r.last = c.value;
+  }
+  for (const std::string& name : counters) {
+    const Range& r = ranges[name];
+    std::snprintf(buf, sizeof(buf), "  %s: first %.6g, lowest %.6g, highest %.6g, last %.6g\n",
+                  name.c_str(), r.first, r.low, r.high, r.last);
+    os << buf;
+  }
   return os.str();
 }
 

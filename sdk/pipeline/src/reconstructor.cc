@@ -12,6 +12,7 @@
 #include "run_identity.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
+#include "urbanmvs/core/memory_usage.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/fusion/streaming_fusion.h"
 #include "urbanmvs/io/dataset.h"
@@ -133,6 +134,7 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
     }
     insert(std::move(batches));
     ++report.fused_frames;
+    if (callbacks.timeline) callbacks.timeline->Count("resident MiB", ResidentMiB());
     if (callbacks.on_progress) callbacks.on_progress(report.fused_frames, to_fuse);
     // Read after on_progress, so that a cancel from there takes effect at this frame.
     const bool cancel = frame + 1 < n && callbacks.cancel != nullptr && callbacks.cancel->load();

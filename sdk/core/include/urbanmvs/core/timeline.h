@@ -1,6 +1,7 @@
 // What each thread of a run did and when: named spans (a stage of a frame, fusion, a map insert)
-// on one clock, for finding where a run waits. Written as a Chrome trace (JSON that Perfetto and
-// chrome://tracing open, one track per thread) and summarized per span name.
+// and sampled values (resident memory) on one clock, for finding where a run waits. Written as a
+// Chrome trace (JSON that Perfetto and chrome://tracing open, one track per thread) and summarized
+// per span name.
 //
 //   Timeline timeline;
 //   { const Timeline::Span span(&timeline, "fusion", frame); ... }
@@ -43,11 +44,20 @@ class Timeline {
     double begin_;
   };
 
+  // A value sampled at a time (resident memory, ...): a counter track of the trace.
+  struct Sample {
+    const char* name = "";  // a string literal (not copied)
+    double time = 0;        // seconds since the Timeline was made
+    double value = 0;
+  };
+
   Timeline();
 
   double Now() const;  // seconds since construction
   void Add(const char* name, int frame, int level, double begin, double end);
-  std::vector<Entry> Entries() const;  // in the order they ended
+  void Count(const char* name, double value);  // at Now()
+  std::vector<Entry> Entries() const;          // in the order they ended
+  std::vector<Sample> Samples() const;         // in the order they were taken
 
   // The Chrome trace event format ("X" events in microseconds, args frame and level). Throws
   // InputError naming `path` when it cannot be written.
@@ -55,7 +65,7 @@ class Timeline {
 
   // Per span name: count, total and mean time, and the total over the wall clock (first begin to
   // last end; above 100 % where threads overlap); then per thread the share of the wall clock it
-  // spent in spans.
+  // spent in spans; then per counter its first, lowest, highest and last value.
   std::string Summary() const;
 
  private:
@@ -65,6 +75,7 @@ class Timeline {
   mutable std::mutex mutex_;
   std::vector<std::thread::id> threads_;
   std::vector<Entry> entries_;
+  std::vector<Sample> samples_;
 };
 
 }  // namespace urbanmvs

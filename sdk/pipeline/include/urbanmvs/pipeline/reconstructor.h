@@ -46,8 +46,9 @@ struct ReconstructCallbacks {
   // Read after each frame: once true, the run checkpoints the map at that frame and returns with
   // ReconstructReport::cancelled set (a resumed run continues from there).
   const std::atomic<bool>* cancel = nullptr;
-  // Records the run's stages per thread (PatchMatch's, and fusion, map insert and checkpoint),
-  // for Timeline::WriteChromeTrace (not owned; null: no record).
+  // Records the run's stages per thread (PatchMatch's, and fusion, map insert and checkpoint) and
+  // the resident memory after each fused frame ("resident MiB"), for Timeline::WriteChromeTrace
+  // (not owned; null: no record).
   Timeline* timeline = nullptr;
 };
 

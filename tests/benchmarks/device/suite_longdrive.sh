@@ -1,0 +1,31 @@
+# Suite L: a long drive (issue 15: RSS flat in the sequence length, frames per second along the way). The synthetic
+# street at KITTI resolution, LONG_FRAMES frames (default 1000), rendered on the GPU machine's cores, reconstructed
+# with configs/kitti.yaml; the timeline samples the resident memory after every fused frame, the progress lines
+# give frames per second along the way. No data needed.
+N=${LONG_FRAMES:-1000}
+timed() {  # name timeout command...: wall, user and system seconds of the command and its children
+  n=$1; t=$2; shift 2
+  run "$n" "$t" python3 -c '
+import resource, subprocess, sys, time
+t = time.time(); rc = subprocess.call(sys.argv[1:]); wall = time.time() - t
+r = resource.getrusage(resource.RUSAGE_CHILDREN)
+print("host time: wall %.2f s, user %.2f s, system %.2f s, rc %d" % (wall, r.ru_utime, r.ru_stime, rc))
+sys.exit(rc)' "$@"
+}
+# First, where odometry 04 is packed: the same map with checkpoints by time and every 10 frames (one digest per
+# tile of its file's content; the file names carry the generation of the write).
+digest() { (cd "$1/tiles" && for f in *.umvc; do echo "$(echo "$f" | sed 's/_g[0-9]*//') $(md5sum <"$f" | cut -c1-12)"; done) | LC_ALL=C sort | md5sum | cut -c1-12; }
+if [ -d .devdata/kitti_odometry_04 ]; then
+  for s in "--checkpoint-seconds 30" "--checkpoint-every 10 --checkpoint-seconds 0" "--checkpoint-every 1 --checkpoint-seconds 0"; do
+    rm -rf /tmp/m04
+    run "m04 $s" 200 $B urbanmvs-gpu reconstruct .devdata/kitti_odometry_04 --config configs/kitti.yaml --backend cuda \
+      --quiet --out /tmp/m04 $s
+    echo "tiles digest ($s): $(digest /tmp/m04), $(ls /tmp/m04/tiles | wc -l) files" | tee -a "$LOG"
+  done
+fi
+rm -rf /tmp/long /tmp/long_map
+run simulate 300 $B urbanmvs-gpu simulate /tmp/long --frames "$N" --supersampling 1 --keypoints 0 --no-lidar --grey
+timed long_drive "${LONG_SECONDS:-480}" $B urbanmvs-gpu reconstruct /tmp/long --config configs/kitti.yaml \
+  --backend cuda --out /tmp/long_map --timeline "$OUT/json/tl_long.json"
+du -sh /tmp/long_map | tee -a "$LOG"
+grep -E "^=== .*rc=|tiles digest|host time|reconstruct \[|frames/s|^timeline|^  [a-z ]+ +[0-9]+ |busy per|resident|time per frame|reconstructed" "$LOG" | tail -60
