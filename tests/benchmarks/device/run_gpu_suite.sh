@@ -15,6 +15,15 @@ run() {  # name timeout command... (run_ prefixes: the suites' own variables sta
   timeout "$run_t" "$@" >>"$LOG" 2>&1; run_rc=$?
   echo "=== $run_name: rc=$run_rc, $(( $(date +%s) - run_start )) s" | tee -a "$LOG"
 }
+timed() {  # name timeout command...: wall, user and system seconds of the command and its children
+  timed_name=$1; timed_t=$2; shift 2
+  run "$timed_name" "$timed_t" python3 -c '
+import resource, subprocess, sys, time
+t = time.time(); rc = subprocess.call(sys.argv[1:]); wall = time.time() - t
+r = resource.getrusage(resource.RUSAGE_CHILDREN)
+print("host time: wall %.2f s, user %.2f s, system %.2f s, rc %d" % (wall, r.ru_utime, r.ru_stime, rc))
+sys.exit(rc)' "$@"
+}
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv | tee -a "$LOG"
 SAN=$(command -v compute-sanitizer || ls /usr/local/cuda*/bin/compute-sanitizer 2>/dev/null | head -1)
 . "$(dirname "$0")/suite_${1:-default}.sh"

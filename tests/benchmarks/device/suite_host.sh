@@ -5,15 +5,6 @@
 # (quality and time of the same build) on odometry 04, and with one stream on its first 11 frames.
 run mvs_cuda_test 300 $B mvs_cuda_test
 run refine_cuda_test 300 $B refine_cuda_test
-timed() {  # name timeout command...: wall, user and system seconds of the command and its children
-  n=$1; t=$2; shift 2
-  run "$n" "$t" python3 -c '
-import resource, subprocess, sys, time
-t = time.time(); rc = subprocess.call(sys.argv[1:]); wall = time.time() - t
-r = resource.getrusage(resource.RUSAGE_CHILDREN)
-print("host time: wall %.2f s, user %.2f s, system %.2f s, rc %d" % (wall, r.ru_utime, r.ru_stime, rc))
-sys.exit(rc)' "$@"
-}
 for D in kitti_odometry_04 kitti_raw_2011_09_26_drive_0013_f0-59/2011_09_26/2011_09_26_drive_0013_sync; do
   [ -d .devdata/$D ] || continue
   S=$(basename $D)

@@ -3,15 +3,6 @@
 # with configs/kitti.yaml; the timeline samples the resident memory after every fused frame, the progress lines
 # give frames per second along the way. No data needed.
 N=${LONG_FRAMES:-1000}
-timed() {  # name timeout command...: wall, user and system seconds of the command and its children
-  n=$1; t=$2; shift 2
-  run "$n" "$t" python3 -c '
-import resource, subprocess, sys, time
-t = time.time(); rc = subprocess.call(sys.argv[1:]); wall = time.time() - t
-r = resource.getrusage(resource.RUSAGE_CHILDREN)
-print("host time: wall %.2f s, user %.2f s, system %.2f s, rc %d" % (wall, r.ru_utime, r.ru_stime, rc))
-sys.exit(rc)' "$@"
-}
 # First, where odometry 04 is packed: the same map with checkpoints by time and every 10 frames (one digest per
 # tile of its file's content; the file names carry the generation of the write).
 digest() { (cd "$1/tiles" && for f in *.umvc; do echo "$(echo "$f" | sed 's/_g[0-9]*//') $(md5sum <"$f" | cut -c1-12)"; done) | LC_ALL=C sort | md5sum | cut -c1-12; }

@@ -3,15 +3,6 @@
 # their CPU time and with --timeline; checksums of every run's exported tiles (the same map from both); the
 # current build with the earlier checkpoint schedule (every 10 frames); fusion_map_benchmark at KITTI size on
 # the machine's cores. Data: pack_kitti.py of odometry 04.
-timed() {  # name timeout command...: wall, user and system seconds of the command and its children
-  n=$1; t=$2; shift 2
-  run "$n" "$t" python3 -c '
-import resource, subprocess, sys, time
-t = time.time(); rc = subprocess.call(sys.argv[1:]); wall = time.time() - t
-r = resource.getrusage(resource.RUSAGE_CHILDREN)
-print("host time: wall %.2f s, user %.2f s, system %.2f s, rc %d" % (wall, r.ru_utime, r.ru_stime, rc))
-sys.exit(rc)' "$@"
-}
 D=.devdata/kitti_odometry_04
 R="reconstruct $D --config configs/kitti.yaml --backend cuda --quiet"
 for k in 1 2; do
