@@ -16,19 +16,11 @@ namespace {
 
 // The iterations' row loops, most of a solve's time, in the copies of UMVS_CPU_CLONES: in the
 // x86-64-v3 copy the edges' binary16 conversions are single instructions.
-template <int kSlots>
-void DualRowOf(const impl::LevelView& v, const impl::IterationParams& it, int y) {
-  for (int i = y * v.p.width; i < (y + 1) * v.p.width; ++i) impl::DualUpdate<kSlots>(v, it, i);
-}
 UMVS_CPU_CLONES void DualRow(const impl::LevelView& v, const impl::IterationParams& it, int y) {
-  const int slots = impl::SlotsFor(v.p);
-  if (slots == impl::kSparseSlots) {
-    DualRowOf<impl::kSparseSlots>(v, it, y);
-  } else if (slots == impl::kDefaultSlots) {
-    DualRowOf<impl::kDefaultSlots>(v, it, y);
-  } else {
-    DualRowOf<impl::kMaxDegree>(v, it, y);
-  }
+  impl::WithSlots(v.p, [&](auto slots) {
+    for (int i = y * v.p.width; i < (y + 1) * v.p.width; ++i)
+      impl::DualUpdate<decltype(slots)::value>(v, it, i);
+  });
 }
 UMVS_CPU_CLONES void PrimalRow(const impl::LevelView& v, const impl::IterationParams& it, int y) {
   for (int i = y * v.p.width; i < (y + 1) * v.p.width; ++i) impl::PrimalUpdate(v, it, i);
