@@ -86,7 +86,8 @@ int RunReconstruct(int argc, char** argv) {
 
   Timer total;
   std::string source;
-  const Sequence sequence = LoadReconstructSequence(args, reconstructor.options(), &source);
+  const pipeline::Recording recording = OpenReconstructRecording(args, reconstructor, &source);
+  const Sequence& sequence = recording.sensors;
   const double input_seconds = total.Seconds();
 
   const fs::path out = args.Get("out");
@@ -115,7 +116,7 @@ int RunReconstruct(int argc, char** argv) {
     callbacks.timeline = timeline.get();
   }
   const pipeline::ReconstructReport report =
-      reconstructor.Run(sequence, out.string(), source, args.Has("resume"), callbacks);
+      reconstructor.Run(recording, out.string(), source, args.Has("resume"), callbacks);
   if (timeline) {
     timeline->WriteChromeTrace(args.Get("timeline"));
     std::printf("%stimeline: %s\n", timeline->Summary().c_str(), args.Get("timeline").c_str());

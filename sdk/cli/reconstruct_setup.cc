@@ -43,4 +43,16 @@ Sequence LoadReconstructSequence(const Args& args, const pipeline::ReconstructOp
   return sim::GenerateStreet(street).sequence;
 }
 
+pipeline::Recording OpenReconstructRecording(const Args& args,
+                                             const pipeline::Reconstructor& reconstructor,
+                                             std::string* source) {
+  if (!args.Positional().empty()) {
+    *source = args.Positional()[0];
+    return reconstructor.Open(*source);
+  }
+  pipeline::Recording recording;
+  recording.sensors = LoadReconstructSequence(args, reconstructor.options(), source);
+  return recording;
+}
+
 }  // namespace urbanmvs::cli

@@ -10,6 +10,7 @@
 #include "urbanmvs/export/map_export.h"  // ExportOptions only (header-only)
 #include "urbanmvs/io/config.h"
 #include "urbanmvs/pipeline/reconstruct_options.h"
+#include "urbanmvs/pipeline/reconstructor.h"
 
 namespace urbanmvs::cli {
 
@@ -29,5 +30,11 @@ ReconstructSetup ReadReconstructSetup(const Args& args);
 // the input. Throws InputError if no frame is left.
 Sequence LoadReconstructSequence(const Args& args, const pipeline::ReconstructOptions& options,
                                  std::string* source, bool load_images = true);
+
+// The same frames as a pipeline::Recording: a dataset read on demand (Reconstructor::Open), the
+// synthetic street in memory.
+pipeline::Recording OpenReconstructRecording(const Args& args,
+                                             const pipeline::Reconstructor& reconstructor,
+                                             std::string* source);
 
 }  // namespace urbanmvs::cli

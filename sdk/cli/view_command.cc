@@ -22,6 +22,7 @@
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/io/config.h"
 #include "urbanmvs/io/dataset.h"
+#include "urbanmvs/io/dataset_frames.h"
 #include "urbanmvs/viewer/map_viewer.h"
 
 namespace fs = std::filesystem;
@@ -45,35 +46,6 @@ const char kUsage[] =
     "  --port P   TCP port (default 8080; 0 = any free port, printed)\n"
     "  --host H   address to listen on (default 127.0.0.1, this machine only)\n"
     "  --quiet    warnings and errors only\n";
-
-// The frames of a dataset: cameras and poses read once, an image read when the page asks.
-class DatasetFrames : public FrameSource {
- public:
-  DatasetFrames(std::string path, const io::DatasetOptions& options)
-      : path_(std::move(path)), options_(options) {
-    io::DatasetOptions o = options_;
-    o.load_images = o.load_right = o.load_scans = false;
-    info_ = io::ReadDataset(path_, o);
-  }
-  int size() const override { return info_.size(); }
-  Frame Info(int i) const override { return info_.frames.at(i); }
-  Frame Load(int i) const override {
-    io::DatasetOptions o = options_;
-    o.first_frame = o.last_frame = info_.frames.at(i).index;
-    o.step = 1;
-    o.load_images = true;
-    o.load_right = o.load_scans = false;
-    Sequence one = io::ReadDataset(path_, o);
-    if (one.frames.empty()) throw InputError(path_, StrCat("no frame ", o.first_frame));
-    return one.frames.front();
-  }
-  std::string Source() const override { return path_; }
-
- private:
-  std::string path_;
-  io::DatasetOptions options_;
-  Sequence info_;
-};
 
 // Frames held in memory (the synthetic street, rendered again).
 class OwnedFrames : public FrameSource {
@@ -135,7 +107,8 @@ std::shared_ptr<const FrameSource> FramesOfRun(const fs::path& map) {
       io::DatasetOptions options;
       const fs::path config = map / "config.yaml";
       if (fs::exists(config)) io::Config::Load(config.string()).Read("dataset", &options);
-      frames = std::make_shared<DatasetFrames>(dataset, options);
+      options.load_right = options.load_scans = false;  // the page shows the frames' images
+      frames = std::make_shared<io::DatasetFrameSource>(dataset, options);
     }
     const int got = frames->size();
     const int got_first = got > 0 ? frames->Info(0).index : -1;

@@ -3,7 +3,7 @@
 set(io_sources
   src/file_util.cc src/png_codec.cc src/jpeg_codec.cc src/image_io.cc src/kitti_common.cc
   src/kitti_odometry.cc src/kitti_raw.cc src/colmap_model.cc src/colmap_text.cc src/colmap_binary.cc
-  src/colmap_references.cc src/dataset.cc src/depth_io.cc src/ply_io.cc src/config.cc)
+  src/colmap_references.cc src/dataset.cc src/dataset_frames.cc src/depth_io.cc src/ply_io.cc src/config.cc)
 
 # The GPU machines run another distribution than the build machine (there: libjpeg.so.8 and yaml-cpp 0.8;
 # here: libjpeg.so.62 and yaml-cpp 0.7), so a binary linked against the shared codecs does not start there.

@@ -27,12 +27,12 @@ void SeedProvider::set_quality(const SeedQualityOptions& quality) {
   quality_ = quality;
 }
 
-SeedResult SeedProvider::Compute(const Sequence& sequence, int frame) const {
+SeedResult SeedProvider::Compute(const Sequence& sequence, int frame, const Frame* loaded) const {
   if (frame < 0 || frame >= sequence.size()) {
     throw std::invalid_argument(StrCat("SeedProvider::Compute: frame ", frame,
                                        " is not in a sequence of ", sequence.size()));
   }
-  const Frame& f = sequence.frames[frame];
+  const Frame& f = loaded != nullptr ? *loaded : sequence.frames[frame];
   SparseDepth raw = Samples(sequence, frame);
   SeedResult result;
   result.num_raw_samples = raw.size();
@@ -72,7 +72,7 @@ std::function<SeedMap(int, const Frame&)> MakeSeedFunction(
           "seed function: frame ", frame_data.index, " is ", frame_data.camera.width, "x",
           frame_data.camera.height, " but the provider's sequence has ", c.width, "x", c.height));
     }
-    SeedResult result = p->Compute(*seq, frame);
+    SeedResult result = p->Compute(*seq, frame, &frame_data);
     if (on_seeds) on_seeds(frame, result);
     return std::move(result.map);
   };

@@ -57,6 +57,7 @@ class StereoSeedProvider : public SeedProvider {
 
   std::string name() const override { return "stereo"; }
   bool NeedsRightCamera() const override { return true; }
+  bool NeedsImages() const override { return true; }
 
   void Prepare(const Sequence& sequence) override {
     if (sequence.right_frames.size() != sequence.frames.size()) {

@@ -25,6 +25,7 @@ class TrackedKeypointSeedProvider : public SeedProvider {
       : SeedProvider(options.quality), options_(options) {}
 
   std::string name() const override { return "tracked_keypoints"; }
+  bool NeedsImages() const override { return true; }
 
   void Prepare(const Sequence& sequence) override {
     KeypointTrackerStats stats;

@@ -8,5 +8,5 @@ target_include_directories(io_formats_test SYSTEM PRIVATE
   $<TARGET_PROPERTY:JPEG::JPEG,INTERFACE_INCLUDE_DIRECTORIES>)
 # KITTI readers, the pose conventions and datasets; real-data cases skip when the samples are absent.
 urbanmvs_add_test(io_kitti_test SOURCES kitti_odometry_test.cc kitti_raw_test.cc pose_convention_test.cc
-  dataset_test.cc
+  dataset_test.cc dataset_frames_test.cc
   DEPS urbanmvs::io)

@@ -16,6 +16,9 @@
 
 #include "test_data.h"
 #include "urbanmvs/core/error.h"
+#include "urbanmvs/io/config.h"
+#include "urbanmvs/io/kitti_odometry.h"
+#include "urbanmvs/sensors/seed_provider.h"
 #include "urbanmvs/sim/synthetic_street.h"
 
 namespace fs = std::filesystem;
@@ -196,6 +199,63 @@ TEST(ReconstructorTest, ACancelledRunResumesToTheSameMap) {
   EXPECT_EQ(second.fused_frames, 2);
   EXPECT_EQ(depth_frames, (std::vector<int>{5, 6}));  // re-estimated frames are not reported
   EXPECT_GT(ExpectSameMap(ReadMap(parts), ReadMap(whole)), 1000);
+}
+
+// The street as a KITTI odometry folder, for the runs that read their frames from disk.
+const std::string& StreetFolder() {
+  static const std::string dir = [] {
+    const std::string d = testing::TempDir("reconstructor_street_kitti");
+    io::WriteKittiOdometry(d, Street());
+    return d;
+  }();
+  return dir;
+}
+
+// Read on demand, the frames give the map they give from memory, also when the run is cancelled and
+// resumed.
+TEST(ReconstructorTest, AFolderReadOnDemandGivesTheMapOfTheFramesInMemory) {
+  Reconstructor reconstructor(SmallRun());
+  const Recording recording = reconstructor.Open(StreetFolder());
+  ASSERT_NE(recording.frames, nullptr);
+  EXPECT_EQ(recording.size(), 7);
+  EXPECT_TRUE(recording.sensors.frames[3].image.empty());
+  const std::string in_memory = testing::TempDir("reconstructor_folder_in_memory");
+  const std::string on_demand = testing::TempDir("reconstructor_folder_on_demand");
+  reconstructor.Run(reconstructor.Load(StreetFolder()), in_memory, StreetFolder());
+
+  std::atomic<bool> cancel{false};
+  ReconstructCallbacks callbacks;
+  callbacks.cancel = &cancel;
+  callbacks.on_progress = [&](int done, int) {
+    if (done == 4) cancel = true;
+  };
+  EXPECT_TRUE(reconstructor.Run(recording, on_demand, StreetFolder(), false, callbacks).cancelled);
+  EXPECT_TRUE(reconstructor.Run(recording, on_demand, StreetFolder(), true).complete);
+  EXPECT_GT(ExpectSameMap(ReadMap(on_demand), ReadMap(in_memory)), 1000);
+
+  // A provider that reads every image up front gets them in memory.
+  ReconstructOptions tracked = SmallRun();
+  tracked.seeds = sensors::CreateSeedProvider("tracked_keypoints", io::Config());
+  EXPECT_EQ(Reconstructor(tracked).Open(StreetFolder()).frames, nullptr);
+}
+
+// An image that turns bad during a run stops it with an error naming the file.
+TEST(ReconstructorTest, AnImageThatTurnsBadStopsTheRunAndNamesIt) {
+  const std::string folder = testing::TempDir("reconstructor_bad_image_kitti");
+  io::WriteKittiOdometry(folder, Street());
+  Reconstructor reconstructor(SmallRun());
+  const Recording recording = reconstructor.Open(folder);
+  const std::string image = folder + "/image_2/000005.png";
+  fs::resize_file(image, 40);
+  const std::string dir = testing::TempDir("reconstructor_bad_image_map");
+  try {
+    reconstructor.Run(recording, dir, folder);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(image), std::string::npos) << e.what();
+  }
+  // PatchMatch reads frame 5 before a checkpoint is due: no map, and nothing that looks complete.
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "manifest.txt") && map::MapReader(dir).complete());
 }
 
 // An error of the map side (a callback here; a full disk in practice) stops the run with that error

@@ -11,11 +11,13 @@
 #include "map_worker.h"
 #include "run_identity.h"
 #include "urbanmvs/core/error.h"
+#include "urbanmvs/core/frame_sources.h"
 #include "urbanmvs/core/log.h"
 #include "urbanmvs/core/memory_usage.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/fusion/streaming_fusion.h"
 #include "urbanmvs/io/dataset.h"
+#include "urbanmvs/io/dataset_frames.h"
 #include "urbanmvs/io/file_io.h"
 #include "urbanmvs/map/map_frame.h"
 #include "urbanmvs/mvs/source_views.h"
@@ -50,13 +52,23 @@ Sequence Reconstructor::Load(const std::string& path, bool load_images) const {
   return LoadSequence(path, options_, load_images);
 }
 
-Sequence LoadSequence(const std::string& path, const ReconstructOptions& options,
-                      bool load_images) {
+namespace {
+
+// What a run reads of the dataset at `path`: the seed provider's sensors, and the stereo partner as
+// a PatchMatch source where the recording has one.
+io::DatasetOptions RunDatasetOptions(const std::string& path, const ReconstructOptions& options) {
   io::DatasetOptions o = options.dataset;
   if (options.seeds && options.seeds->NeedsScans()) o.load_scans = true;
   if (options.seeds && options.seeds->NeedsRightCamera()) o.load_right = true;
-  // The stereo partner as a PatchMatch source where the recording has one.
   if (options.patch_match.stereo_source && io::HasRightCamera(path, o)) o.load_right = true;
+  return o;
+}
+
+}  // namespace
+
+Sequence LoadSequence(const std::string& path, const ReconstructOptions& options,
+                      bool load_images) {
+  io::DatasetOptions o = RunDatasetOptions(path, options);
   o.load_images = o.load_images && load_images;
   if (!load_images) o.load_scans = o.load_right = false;
   Sequence sequence = io::ReadDataset(path, o);
@@ -64,9 +76,46 @@ Sequence LoadSequence(const std::string& path, const ReconstructOptions& options
   return sequence;
 }
 
+Recording Reconstructor::Open(const std::string& path) const {
+  Recording recording;
+  const io::DatasetOptions o = RunDatasetOptions(path, options_);
+  if (!o.load_images || (options_.seeds && options_.seeds->NeedsImages())) {
+    recording.sensors = LoadSequence(path, options_);
+    return recording;
+  }
+  auto frames = std::make_shared<io::DatasetFrameSource>(path, o);
+  if (o.load_scans) {
+    io::DatasetOptions scans = o;
+    scans.load_images = scans.load_right = false;
+    recording.sensors = io::ReadDataset(path, scans);
+  } else {
+    recording.sensors = frames->info();
+  }
+  recording.frames = std::move(frames);
+  return recording;
+}
+
 ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string& map_dir,
                                      const std::string& source, bool resume,
                                      const ReconstructCallbacks& callbacks) {
+  return RunOn(SequenceFrameSource(sequence), sequence, map_dir, source, resume, callbacks);
+}
+
+ReconstructReport Reconstructor::Run(const Recording& recording, const std::string& map_dir,
+                                     const std::string& source, bool resume,
+                                     const ReconstructCallbacks& callbacks) {
+  if (recording.frames == nullptr)
+    return Run(recording.sensors, map_dir, source, resume, callbacks);
+  if (recording.frames->size() != recording.sensors.size()) {
+    throw std::invalid_argument(StrCat("Recording: ", recording.frames->size(), " frames but ",
+                                       recording.sensors.size(), " in its sensors"));
+  }
+  return RunOn(*recording.frames, recording.sensors, map_dir, source, resume, callbacks);
+}
+
+ReconstructReport Reconstructor::RunOn(const FrameSource& frames, const Sequence& sequence,
+                                       const std::string& map_dir, const std::string& source,
+                                       bool resume, const ReconstructCallbacks& callbacks) {
   if (sequence.frames.empty()) throw InputError(source, "no frames to reconstruct");
   ReconstructReport report;
   const int n = sequence.size();
@@ -107,7 +156,16 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
                               n, mvs::PatchMatchChain(options_.patch_match))
                 .first;
   }
-  const Sequence part = SubSequence(sequence, first, n);
+  // PatchMatch loads each frame once and fusion again for its colours a few frames later: the
+  // cache holds the frames in between (PatchMatch's window of sources, its streams, the map queue),
+  // so that each image is read once.
+  const SubFrameSource part_frames(frames, first, n);
+  const CachedFrameSource cached(part_frames, 2 * options_.patch_match.max_source_offset +
+                                                  options_.patch_match.gpu_streams + kQueuedFrames +
+                                                  2);
+  // The seeds index the frames of the part from 0, as PatchMatch does.
+  const Sequence sub = first > 0 ? SubSequence(sequence, first, n) : Sequence();
+  const Sequence& part = first > 0 ? sub : sequence;
 
   auto insert = [&](std::vector<fusion::FusedBatch>&& batches) {
     for (fusion::FusedBatch& b : batches) {
@@ -130,7 +188,7 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
     std::vector<fusion::FusedBatch> batches;
     {
       const Timeline::Span span(callbacks.timeline, "fusion", frame);
-      batches = fusion.Push(frame, part.frames[frame - first], std::move(maps));
+      batches = fusion.Push(frame, cached.Load(frame - first), std::move(maps));
     }
     insert(std::move(batches));
     ++report.fused_frames;
@@ -154,7 +212,7 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
     try {
       internal::MapWorker map_worker(fuse_frame, kQueuedFrames);
       Estimate(
-          part,
+          cached, part,
           [&](int i, DepthNormalMaps&& maps) {
             const int frame = first + i;
             if (frame >= resume_from) map_worker.Push(frame, std::move(maps));
@@ -201,6 +259,16 @@ ReconstructReport Reconstructor::Run(const Sequence& sequence, const std::string
 void Reconstructor::Estimate(const Sequence& sequence,
                              const mvs::PatchMatch::ResultCallback& on_maps,
                              mvs::PatchMatchStats* stats, Timeline* timeline) const {
+  Estimate(SequenceFrameSource(sequence), sequence, on_maps, stats, timeline);
+}
+
+void Reconstructor::Estimate(const FrameSource& frames, const Sequence& sequence,
+                             const mvs::PatchMatch::ResultCallback& on_maps,
+                             mvs::PatchMatchStats* stats, Timeline* timeline) const {
+  if (frames.size() != sequence.size()) {
+    throw std::invalid_argument(StrCat("Reconstructor::Estimate: ", frames.size(), " frames but ",
+                                       sequence.size(), " in the sensors"));
+  }
   mvs::PatchMatch patch_match(options_.patch_match);
   patch_match.SetTimeline(timeline);
   std::unique_ptr<refine::GraphRefiner> refiner;
@@ -211,7 +279,6 @@ void Reconstructor::Estimate(const Sequence& sequence,
   mvs::PatchMatch::SeedFunction seeds;
   if (options_.seeds && options_.seeds->GivesSeeds())
     seeds = sensors::MakeSeedFunction(*options_.seeds, sequence);
-  SequenceFrameSource frames(sequence);
   // Also when an exception stops the run: the statistics of the frames done.
   struct KeepStats {
     const mvs::PatchMatch& patch_match;

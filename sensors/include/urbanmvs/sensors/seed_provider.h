@@ -55,6 +55,10 @@ class SeedProvider {
   // the LiDAR scans, the stereo partner of every frame. The defaults: neither.
   virtual bool NeedsScans() const { return false; }
   virtual bool NeedsRightCamera() const { return false; }
+  // Whether Prepare() or Samples() read the frames' images from the Sequence (tracking, stereo
+  // matching): a command then loads every image up front instead of reading them on demand. The
+  // default: no (Compute() takes the image and mask from the frame PatchMatch loads).
+  virtual bool NeedsImages() const { return false; }
   // False for a provider that never gives a seed ("none"): PatchMatch then runs unseeded.
   virtual bool GivesSeeds() const { return true; }
 
@@ -85,8 +89,10 @@ class SeedProvider {
   virtual ImageF FallbackDepth(const SeedResult& result, const Frame& frame) const;
 
   // Samples -> drop masked pixels -> quality controls -> Rasterize, and FallbackDepth as the map's
-  // fallback where FallBackToSeeds() (computed only then). Thread-safe after Prepare().
-  SeedResult Compute(const Sequence& sequence, int frame) const;
+  // fallback where FallBackToSeeds() (computed only then). `loaded`, if given, is the frame with
+  // its image and mask, for a `sequence` that holds its frames without them (read on demand).
+  // Thread-safe after Prepare().
+  SeedResult Compute(const Sequence& sequence, int frame, const Frame* loaded = nullptr) const;
 
   const SeedQualityOptions& quality() const { return quality_; }
   // Throws std::invalid_argument with Check()'s message on bad options.
@@ -100,7 +106,9 @@ class SeedProvider {
 };
 
 // PatchMatch's seed function (mvs::PatchMatch::SeedFunction) over a provider: calls
-// provider.Prepare(sequence) now, then Compute() for each frame PatchMatch loads. `sequence` and
+// provider.Prepare(sequence) now, then Compute() for each frame PatchMatch loads (with the image
+// and mask of the frame it loaded, so `sequence` may hold cameras, poses and scans only unless
+// provider.NeedsImages()). `sequence` and
 // `provider` must outlive the function. `on_seeds`, if set, sees every frame's result before its
 // map goes to PatchMatch (e.g. to count the samples); it may be called from several threads at
 // once.

@@ -3,11 +3,11 @@
 // cancel flag. The CLI's `reconstruct` and the Python module are thin shells over it.
 //
 //   pipeline::Reconstructor reconstructor(options);
-//   const Sequence sequence = reconstructor.Load("kitti/dataset/sequences/04");
+//   const pipeline::Recording recording = reconstructor.Open("kitti/dataset/sequences/04");
 //   pipeline::ReconstructCallbacks callbacks;
 //   callbacks.on_progress = [](int done, int total) { ... };
 //   const pipeline::ReconstructReport report =
-//       reconstructor.Run(sequence, "map_04", "kitti/dataset/sequences/04", /*resume=*/false,
+//       reconstructor.Run(recording, "map_04", "kitti/dataset/sequences/04", /*resume=*/false,
 //       callbacks);
 //
 // The map folder holds the tiles, the manifest, the checkpointed fusion state, run.txt (what the
@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "urbanmvs/core/maps.h"
@@ -65,6 +66,17 @@ struct ReconstructReport {
   size_t tiles = 0;  // tiles of the map
 };
 
+// A dataset as a run reads it. With `frames` set, each image is read when PatchMatch loads its
+// frame (io::DatasetFrameSource) and `sensors` holds every frame's camera and pose without its
+// image, with the scans where the seed provider reads them: the memory does not grow with the
+// length of the drive. With `frames` null, `sensors` holds the images too (a seed provider that
+// reads them all up front, SeedProvider::NeedsImages, or frames made in memory).
+struct Recording {
+  std::shared_ptr<const FrameSource> frames;
+  Sequence sensors;
+  int size() const { return sensors.size(); }
+};
+
 // The options a map was made with, in its folder.
 inline constexpr const char* kConfigFile = "config.yaml";
 
@@ -80,6 +92,10 @@ class Reconstructor {
   // `load_images` false reads cameras and poses only. Throws InputError (naming the file) on bad
   // input or when no frame is left.
   Sequence Load(const std::string& path, bool load_images = true) const;
+  // The dataset at `path` read on demand where the seed provider allows it (Recording). Throws
+  // InputError (naming the file) on bad input or when no frame is left; an image that turns bad
+  // later stops Run with InputError naming it.
+  Recording Open(const std::string& path) const;
 
   // Reconstructs `sequence` into the map folder `map_dir`. A new run (resume false) creates the
   // map and refuses a folder that already holds one; a resumed run continues the folder's last
@@ -87,6 +103,10 @@ class Reconstructor {
   // run.txt). Throws InputError (naming `source`) when no frame could be reconstructed, and the
   // map's and the stages' errors (disk full, ...) with what was checkpointed kept.
   ReconstructReport Run(const Sequence& sequence, const std::string& map_dir,
+                        const std::string& source, bool resume = false,
+                        const ReconstructCallbacks& callbacks = {});
+  // The same over a Recording: the same map as Run over the sequence Load reads.
+  ReconstructReport Run(const Recording& recording, const std::string& map_dir,
                         const std::string& source, bool resume = false,
                         const ReconstructCallbacks& callbacks = {});
 
@@ -97,10 +117,19 @@ class Reconstructor {
   // `timeline`, if given, records the stages (PatchMatch::SetTimeline).
   void Estimate(const Sequence& sequence, const mvs::PatchMatch::ResultCallback& on_maps,
                 mvs::PatchMatchStats* stats = nullptr, Timeline* timeline = nullptr) const;
+  // The same over `frames`, with `sensors` (frame for frame the same cameras and poses, with what
+  // the seed provider reads; images only if it NeedsImages) for the seeds.
+  void Estimate(const FrameSource& frames, const Sequence& sensors,
+                const mvs::PatchMatch::ResultCallback& on_maps,
+                mvs::PatchMatchStats* stats = nullptr, Timeline* timeline = nullptr) const;
 
   const ReconstructOptions& options() const { return options_; }
 
  private:
+  ReconstructReport RunOn(const FrameSource& frames, const Sequence& sensors,
+                          const std::string& map_dir, const std::string& source, bool resume,
+                          const ReconstructCallbacks& callbacks);
+
   ReconstructOptions options_;
 };
 
