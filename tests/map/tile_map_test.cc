@@ -1,6 +1,7 @@
 // The tile map: partition, voxel statistics, the memory budget, commits and reading back, open
 // modes, and damaged files.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -321,7 +322,35 @@ TEST(TileMap, NonFinitePointIsRefused) {
   }
   c.points = {{1e12f, 0, 0}};
   EXPECT_THROW(map.Insert(c), InputError);
+  // Points are placed in parallel chunks: the message names the first bad point all the same.
+  c = RandomCloud(50000, 9);
+  c.points[41000].x() = NAN;
+  c.points[30000].y() = 1e12f;
+  try {
+    map.Insert(c);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("point 30000 ("), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
+}
+
+// A tile's voxels are summed by several threads (one per shard of its table): the tiles are the
+// same bit for bit with one thread and with many.
+TEST(TileMap, TheSameTilesOnAnyNumberOfThreads) {
+  std::vector<std::vector<TileCloud>> maps;
+  for (const char* threads : {"1", "3", "8"}) {
+    setenv("URBANMVS_NUM_THREADS", threads, 1);
+    const std::string dir = testing::TempDir(std::string("tiles_threads_") + threads);
+    TileMap map(dir, SmallTiles(), Identity(), OpenMode::kCreate);
+    for (uint32_t batch = 0; batch < 4; ++batch) map.Insert(RandomCloud(40000, 100 + batch));
+    maps.push_back(AllTiles(map));
+    fs::remove_all(dir);
+  }
+  unsetenv("URBANMVS_NUM_THREADS");
+  EXPECT_GT(maps[0].size(), 20u);
+  ExpectSameTiles(maps[0], maps[1]);
+  ExpectSameTiles(maps[0], maps[2]);
 }
 
 // Writes `bytes` over the file (truncating it).

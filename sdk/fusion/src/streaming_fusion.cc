@@ -93,15 +93,18 @@ void StreamingFusion::Impl::Admit(int frame, const Frame& data, DepthNormalMaps&
   const float max_depth = options.max_depth > 0.f ? options.max_depth : INFINITY;
   const bool use_cost = !maps.cost.empty() && options.max_cost < 2.f;
   float* depth = f.depth.data();
-  for (int y = 0; y < f.depth.height(); ++y) {
-    for (int x = 0; x < f.depth.width(); ++x) {
-      float& d = depth[static_cast<size_t>(y) * f.depth.width() + x];
-      if (d < options.min_depth || d > max_depth || data.Masked(x, y) ||
-          (use_cost && !(maps.cost(x, y) <= options.max_cost))) {
-        d = 0.f;
-      }
-    }
-  }
+  ParallelFor(
+      0, f.depth.height(),
+      [&](int y) {
+        for (int x = 0; x < f.depth.width(); ++x) {
+          float& d = depth[static_cast<size_t>(y) * f.depth.width() + x];
+          if (d < options.min_depth || d > max_depth || data.Masked(x, y) ||
+              (use_cost && !(maps.cost(x, y) <= options.max_cost))) {
+            d = 0.f;
+          }
+        }
+      },
+      options.num_threads);
   f.color = data.image;
   f.used = ImageU8(f.depth.width(), f.depth.height(), 1, 0);
   window.push_back(std::move(f));
@@ -157,30 +160,40 @@ FusedBatch StreamingFusion::Impl::Fuse(WindowFrame& ref) {
       },
       options.num_threads);
 
-  size_t total = 0;
-  for (const RowOutput& row : rows) total += row.pixels.size();
+  // The rows' points in row order, into the world frame in parallel.
+  std::vector<size_t> first(height + 1, 0);
+  for (int y = 0; y < height; ++y) first[y + 1] = first[y] + rows[y].pixels.size();
+  const size_t total = first[height];
   PointCloud& cloud = batch.cloud;
-  cloud.points.reserve(total);
-  cloud.normals.reserve(total);
-  cloud.colors.reserve(total);
-  batch.num_views.reserve(total);
+  cloud.points.resize(total);
+  cloud.normals.resize(total);
+  cloud.colors.resize(total);
+  batch.num_views.resize(total);
   const Eigen::Matrix3d R = ref.T_world_camera.linear();
   const Eigen::Vector3d t = ref.T_world_camera.translation();
-  for (const RowOutput& row : rows) {
-    for (const impl::FusedPixel& p : row.pixels) {
-      const Eigen::Vector3d X = R * Eigen::Vector3d(p.point.x, p.point.y, p.point.z) + t;
-      const Eigen::Vector3d n = R * Eigen::Vector3d(p.normal.x, p.normal.y, p.normal.z);
-      cloud.points.push_back(X.cast<float>());
-      cloud.normals.push_back(n.normalized().cast<float>());
-      Color c(0, 0, 0);
-      if (p.num_colors > 0) {
-        for (int k = 0; k < 3; ++k) {
-          c[k] = static_cast<uint8_t>(std::clamp(std::lround(p.color[k]), 0l, 255l));
+  ParallelFor(
+      0, height,
+      [&](int y) {
+        size_t i = first[y];
+        for (const impl::FusedPixel& p : rows[y].pixels) {
+          const Eigen::Vector3d X = R * Eigen::Vector3d(p.point.x, p.point.y, p.point.z) + t;
+          const Eigen::Vector3d n = R * Eigen::Vector3d(p.normal.x, p.normal.y, p.normal.z);
+          cloud.points[i] = X.cast<float>();
+          cloud.normals[i] = n.normalized().cast<float>();
+          Color c(0, 0, 0);
+          if (p.num_colors > 0) {
+            for (int k = 0; k < 3; ++k) {
+              c[k] = static_cast<uint8_t>(std::clamp(std::lround(p.color[k]), 0l, 255l));
+            }
+          }
+          cloud.colors[i] = c;
+          batch.num_views[i] = static_cast<uint8_t>(p.num_views);
+          ++i;
         }
-      }
-      cloud.colors.push_back(c);
-      batch.num_views.push_back(static_cast<uint8_t>(p.num_views));
-    }
+      },
+      options.num_threads);
+  // Serial: two references' pixels may consume the same source pixel.
+  for (const RowOutput& row : rows) {
     for (const auto& [slot, index] : row.consumed) sources[slot]->used.data()[index] = 1;
   }
   stats.points += static_cast<int64_t>(total);

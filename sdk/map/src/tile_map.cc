@@ -14,6 +14,7 @@
 #include "tile_store.h"
 #include "urbanmvs/core/error.h"
 #include "urbanmvs/core/log.h"
+#include "urbanmvs/core/parallel.h"
 #include "urbanmvs/core/timer.h"
 #include "urbanmvs/map/map_metadata.h"
 #include "voxel_chunk.h"
@@ -338,62 +339,109 @@ void TileMap::Insert(const PointCloud& cloud) {
   const double max_index = 1e9;
   struct Placed {
     TileId tile;
-    uint32_t point;
     uint64_t key;
     Eigen::Vector3d map;
   };
+  // Each point's tile and voxel, in parallel; a bad point is reported after, the first one by
+  // index, as a serial loop would.
   std::vector<Placed> placed(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = s.frame.T_map_world * cloud.points[i].cast<double>();
-    if (!p.allFinite()) {
-      throw InputError("TileMap::Insert", StrCat("point ", i, " is not finite"));
+  constexpr size_t kChunk = 8192;
+  const int chunks = static_cast<int>((n + kChunk - 1) / kChunk);
+  std::vector<size_t> first_bad(chunks, n);
+  ParallelFor(0, chunks, [&](int c) {
+    for (size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+      const Eigen::Vector3d p = s.frame.T_map_world * cloud.points[i].cast<double>();
+      const double fx = std::floor(p.x() / v), fy = std::floor(p.y() / v),
+                   fz = std::floor(p.z() / v);
+      if (!p.allFinite() || std::abs(fx) > max_index || std::abs(fy) > max_index ||
+          std::abs(fz) > max_index) {
+        first_bad[c] = i;
+        return;
+      }
+      const int64_t vx = static_cast<int64_t>(fx), vy = static_cast<int64_t>(fy);
+      const int64_t tx = FloorDiv(vx, per_tile), ty = FloorDiv(vy, per_tile);
+      Placed& q = placed[i];
+      q.tile = {static_cast<int>(tx), static_cast<int>(ty)};
+      q.key = internal::VoxelKey(static_cast<int>(vx - tx * per_tile),
+                                 static_cast<int>(vy - ty * per_tile), static_cast<int32_t>(fz));
+      q.map = p;
     }
-    const double fx = std::floor(p.x() / v), fy = std::floor(p.y() / v), fz = std::floor(p.z() / v);
-    if (std::abs(fx) > max_index || std::abs(fy) > max_index || std::abs(fz) > max_index) {
-      throw InputError("TileMap::Insert", StrCat("point ", i, " (", p.transpose(),
-                                                 ") is too far from the map origin"));
-    }
-    const int64_t vx = static_cast<int64_t>(fx), vy = static_cast<int64_t>(fy);
-    const int64_t tx = FloorDiv(vx, per_tile), ty = FloorDiv(vy, per_tile);
-    Placed& q = placed[i];
-    q.tile = {static_cast<int>(tx), static_cast<int>(ty)};
-    q.point = static_cast<uint32_t>(i);
-    q.key = internal::VoxelKey(static_cast<int>(vx - tx * per_tile),
-                               static_cast<int>(vy - ty * per_tile), static_cast<int32_t>(fz));
-    q.map = p;
+  });
+  const size_t bad = *std::min_element(first_bad.begin(), first_bad.end());
+  if (bad < n) {
+    const Eigen::Vector3d p = s.frame.T_map_world * cloud.points[bad].cast<double>();
+    if (!p.allFinite())
+      throw InputError("TileMap::Insert", StrCat("point ", bad, " is not finite"));
+    throw InputError("TileMap::Insert", StrCat("point ", bad, " (", p.transpose(),
+                                               ") is too far from the map origin"));
   }
-  // Tile by tile (stable: the points of a voxel are summed in input order, whatever the budget).
-  std::stable_sort(placed.begin(), placed.end(),
-                   [](const Placed& a, const Placed& b) { return a.tile < b.tile; });
+  // The points of each tile (a frame touches a few), tiles in ascending order, points in input
+  // order.
+  std::vector<TileId> ids;
+  std::vector<uint32_t> tile_of(n);
+  for (size_t i = 0, last = 0; i < n; ++i) {
+    if (ids.empty() || !(ids[last] == placed[i].tile)) {
+      last = std::find(ids.begin(), ids.end(), placed[i].tile) - ids.begin();
+      if (last == ids.size()) ids.push_back(placed[i].tile);
+    }
+    tile_of[i] = static_cast<uint32_t>(last);
+  }
+  std::vector<uint32_t> rank(ids.size());
+  std::iota(rank.begin(), rank.end(), 0u);
+  std::sort(rank.begin(), rank.end(), [&](uint32_t a, uint32_t b) { return ids[a] < ids[b]; });
+  std::vector<uint32_t> position(ids.size());
+  for (size_t r = 0; r < rank.size(); ++r) position[rank[r]] = static_cast<uint32_t>(r);
+  // Per tile (in ascending order) and per shard, the points in input order.
+  constexpr int kShards = internal::VoxelTable::kShards;
+  std::vector<size_t> offset(ids.size() * kShards + 1, 0);
+  std::vector<uint8_t> shard_of(n);
+  for (size_t i = 0; i < n; ++i) {
+    shard_of[i] = static_cast<uint8_t>(internal::VoxelTable::ShardOf(placed[i].key));
+    ++offset[position[tile_of[i]] * kShards + shard_of[i] + 1];
+  }
+  for (size_t b = 1; b < offset.size(); ++b) offset[b] += offset[b - 1];
+  std::vector<uint32_t> order(n);
+  {
+    std::vector<size_t> next(offset.begin(), offset.end() - 1);
+    for (size_t i = 0; i < n; ++i)
+      order[next[position[tile_of[i]] * kShards + shard_of[i]]++] = static_cast<uint32_t>(i);
+  }
   const bool has_normals = cloud.HasNormals(), has_colors = cloud.HasColors();
   const Eigen::Matrix3d R = s.frame.T_map_world.linear();
-  for (size_t begin = 0; begin < n;) {
-    size_t end = begin;
-    while (end < n && placed[end].tile == placed[begin].tile) ++end;
-    const TileId id = placed[begin].tile;
+  for (size_t t = 0; t < ids.size(); ++t) {
+    const TileId id = ids[rank[t]];
     auto [it, created] = s.tiles.try_emplace(id);
     TileRecord& r = it->second;
     if (created) s.stats.tiles++;
     if (!r.memory) s.Load(id, r);
     const size_t voxels_before = r.memory->size();
     const double x0 = id.x * s.options.tile_size, y0 = id.y * s.options.tile_size;
-    r.memory->Reserve(r.memory->size() + (end - begin));
-    for (size_t k = begin; k < end; ++k) {
-      const Placed& q = placed[k];
-      internal::VoxelSum& sum = (*r.memory)[q.key];
-      sum.position[0] += q.map.x() - x0;
-      sum.position[1] += q.map.y() - y0;
-      sum.position[2] += q.map.z();
-      sum.count++;
-      if (has_normals) {
-        const Eigen::Vector3f nm = (R * cloud.normals[q.point].cast<double>()).cast<float>();
-        for (int c = 0; c < 3; ++c) sum.normal[c] += nm[c];
+    // Shards apart: every voxel sums its points in input order, whatever the threads.
+    ParallelFor(0, kShards, [&](int sh) {
+      const size_t begin = offset[t * kShards + sh], end = offset[t * kShards + sh + 1];
+      // No reserve for the points: most fall into voxels the tile has, and a table sized for
+      // them as new voxels would hold several times the memory it needs.
+      internal::VoxelTable::Shard& shard = r.memory->shard(sh);
+      constexpr size_t kAhead = 8;  // the hash table misses the cache: fetch ahead
+      for (size_t k = begin; k < end; ++k) {
+        if (k + kAhead < end) shard.Prefetch(placed[order[k + kAhead]].key);
+        const uint32_t i = order[k];
+        const Placed& q = placed[i];
+        internal::VoxelSum& sum = shard[q.key];
+        sum.position[0] += q.map.x() - x0;
+        sum.position[1] += q.map.y() - y0;
+        sum.position[2] += q.map.z();
+        sum.count++;
+        if (has_normals) {
+          const Eigen::Vector3f nm = (R * cloud.normals[i].cast<double>()).cast<float>();
+          for (int c = 0; c < 3; ++c) sum.normal[c] += nm[c];
+        }
+        if (has_colors) {
+          for (int c = 0; c < 3; ++c) sum.color[c] += cloud.colors[i][c];
+          sum.color_count++;
+        }
       }
-      if (has_colors) {
-        for (int c = 0; c < 3; ++c) sum.color[c] += cloud.colors[q.point][c];
-        sum.color_count++;
-      }
-    }
+    });
     s.stats.voxels += static_cast<int64_t>(r.memory->size() - voxels_before);
     r.dirty = true;
     r.last_touch = ++s.touch_clock;
@@ -403,7 +451,6 @@ void TileMap::Insert(const PointCloud& cloud) {
     } catch (const internal::WriteError& e) {
       s.FailWrite(e);
     }
-    begin = end;
   }
   s.stats.points_inserted += static_cast<int64_t>(n);
   s.CountTilesInMemory();

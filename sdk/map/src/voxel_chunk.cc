@@ -90,7 +90,7 @@ void DecodeChunks(const std::string& bytes, const std::string& path, const TileI
     if (GetAt<uint32_t>(h, 48) != Crc32(records, n * kChunkRecordSize)) {
       throw InputError(path, StrCat("corrupt: voxel checksum mismatch in ", where));
     }
-    table->Reserve(table->size() + n);
+    table->ReserveMore(n);
     uint64_t previous = 0;
     for (uint64_t i = 0; i < n; ++i) {
       const char* r = records + i * kChunkRecordSize;
