@@ -21,7 +21,7 @@ timed() {  # name timeout command...: wall, user and system seconds of the comma
 import resource, subprocess, sys, time
 t = time.time(); rc = subprocess.call(sys.argv[1:]); wall = time.time() - t
 r = resource.getrusage(resource.RUSAGE_CHILDREN)
-print("host time: wall %.2f s, user %.2f s, system %.2f s, rc %d" % (wall, r.ru_utime, r.ru_stime, rc))
+print("host time: wall %.2f s, user %.2f s, system %.2f s, peak RSS %.0f MiB, rc %d" % (wall, r.ru_utime, r.ru_stime, r.ru_maxrss / 1024.0, rc))
 sys.exit(rc)' "$@"
 }
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv | tee -a "$LOG"

@@ -11,15 +11,19 @@ pm() {  # name binary extra...
 }
 pm pm_current_1 patch_match_benchmark --timeline "$OUT/json/pm_current_timeline.json"
 for v in $VARIANTS; do pm pm_${v}_1 patch_match_benchmark_$v; done
-for v in $VARIANTS; do run mvs_cuda_test_$v 240 $B mvs_cuda_test_$v; done
+# VARIANT_TESTS: the variants whose mvs_cuda_test runs (default all; one that changes no arithmetic can skip it).
+# QUICK=1: no 8-stream run, reconstruct run or Nsight Compute.
+for v in ${VARIANT_TESTS-$VARIANTS}; do run mvs_cuda_test_$v 240 $B mvs_cuda_test_$v; done
 for v in $VARIANTS; do pm pm_${v}_2 patch_match_benchmark_$v; done
 pm pm_current_2 patch_match_benchmark
-pm pm_current_streams8 patch_match_benchmark --streams 8
-rm -rf /tmp/map_tl
-run reconstruct_04_timeline 200 $B urbanmvs-gpu reconstruct .devdata/kitti_odometry_04 --config configs/kitti.yaml \
-  --backend cuda --out /tmp/map_tl --timeline "$OUT/json/reconstruct_04_timeline.json"
+[ -n "${QUICK:-}" ] || pm pm_current_streams8 patch_match_benchmark --streams 8
+if [ -z "${QUICK:-}" ]; then
+  rm -rf /tmp/map_tl
+  run reconstruct_04_timeline 200 $B urbanmvs-gpu reconstruct .devdata/kitti_odometry_04 --config configs/kitti.yaml \
+    --backend cuda --out /tmp/map_tl --timeline "$OUT/json/reconstruct_04_timeline.json"
+fi
 NCU=$(command -v ncu || ls /usr/local/cuda*/bin/ncu /opt/nvidia/nsight-compute/*/ncu 2>/dev/null | head -1)
-if [ -n "$NCU" ]; then
+if [ -n "$NCU" ] && [ -z "${QUICK:-}" ]; then
   for b in patch_match_benchmark $(for v in $VARIANTS; do echo patch_match_benchmark_$v; done); do
     run ncu_$b 150 $NCU --section SpeedOfLight --section Occupancy --section LaunchStats --section MemoryWorkloadAnalysis \
       --metrics l1tex__t_bytes_pipe_lsu_mem_local_op_ld.sum,l1tex__t_bytes_pipe_lsu_mem_local_op_st.sum \
