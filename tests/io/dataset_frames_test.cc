@@ -25,16 +25,7 @@ std::string MadeUpOdometry(const std::string& name) {
   const std::string dir = testing::TempDir(name);
   Sequence seq;
   for (int i = 0; i < 4; ++i) {
-    Frame f;
-    f.index = i;
-    f.name = "00000" + std::to_string(i) + ".png";
-    f.camera.width = 6;
-    f.camera.height = 4;
-    f.camera.fx = f.camera.fy = 5;
-    f.camera.cx = 2.5;
-    f.camera.cy = 1.5;
-    f.T_world_camera.translation() = Eigen::Vector3d(0, 0, 0.5 * i);
-    f.image = ImageU8(6, 4, 3, static_cast<uint8_t>(40 * i));
+    Frame f = MadeUpFrame(i, 3, static_cast<uint8_t>(40 * i));
     seq.frames.push_back(f);
     f.image = ImageU8(6, 4, 3, static_cast<uint8_t>(40 * i + 1));
     f.T_world_camera.translation().x() = 0.5;

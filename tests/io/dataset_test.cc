@@ -50,18 +50,7 @@ TEST(Dataset, DetectsBothKittiLayouts) {
 TEST(Dataset, MadeUpOdometryAndBadFolders) {
   const std::string dir = testing::TempDir("dataset_made_up");
   Sequence seq;
-  for (int i = 0; i < 4; ++i) {
-    Frame f;
-    f.index = i;
-    f.camera.width = 6;
-    f.camera.height = 4;
-    f.camera.fx = f.camera.fy = 5;
-    f.camera.cx = 2.5;
-    f.camera.cy = 1.5;
-    f.T_world_camera.translation() = Eigen::Vector3d(0, 0, 0.5 * i);
-    f.image = ImageU8(6, 4, 1, static_cast<uint8_t>(40 * i));
-    seq.frames.push_back(f);
-  }
+  for (int i = 0; i < 4; ++i) seq.frames.push_back(MadeUpFrame(i, 1, static_cast<uint8_t>(40 * i)));
   WriteKittiOdometry(dir, seq);
   EXPECT_EQ(DetectDatasetFormat(dir), DatasetFormat::kKittiOdometry);
   DatasetOptions options;

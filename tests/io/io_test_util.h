@@ -12,8 +12,23 @@
 #include <gtest/gtest.h>
 
 #include "urbanmvs/core/error.h"
+#include "urbanmvs/core/frame.h"
 
 namespace urbanmvs::io {
+
+// Frame i of a made-up 6x4 recording: 0.5 m apart along z, every pixel `value`.
+inline Frame MadeUpFrame(int i, int channels, uint8_t value) {
+  Frame f;
+  f.index = i;
+  f.camera.width = 6;
+  f.camera.height = 4;
+  f.camera.fx = f.camera.fy = 5;
+  f.camera.cx = 2.5;
+  f.camera.cy = 1.5;
+  f.T_world_camera.translation() = Eigen::Vector3d(0, 0, 0.5 * i);
+  f.image = ImageU8(6, 4, channels, value);
+  return f;
+}
 
 inline std::string ReadBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
