@@ -4,6 +4,7 @@
 
 #include "common.h"
 #include "urbanmvs/io/dataset.h"
+#include "urbanmvs/io/kitti_odometry.h"
 #include "urbanmvs/sim/synthetic_street.h"
 #include "urbanmvs/studies/seed_study.h"  // DownsampleSequence
 
@@ -106,6 +107,16 @@ void BindDataset(py::module_& m) {
       py::arg("camera") = 2, py::arg("load_images") = true, py::arg("grey") = false,
       py::arg("load_right") = false, py::arg("load_scans") = false,
       "Reads a KITTI odometry / raw recording or a COLMAP model (the format is recognised).");
+
+  m.def(
+      "write_kitti_odometry",
+      [](const Sequence& sequence, const std::string& dir) {
+        py::gil_scoped_release release;
+        io::WriteKittiOdometry(dir, sequence);
+      },
+      py::arg("sequence"), py::arg("dir"),
+      "Writes the sequence as a KITTI odometry folder (calib.txt, poses, times, image_2/, and "
+      "image_3/ with a stereo partner) that read_dataset and Reconstructor.open read back.");
 
   m.def(
       "downsample",

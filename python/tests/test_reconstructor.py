@@ -54,6 +54,20 @@ def test_an_exception_in_a_callback_stops_the_run_and_keeps_the_checkpoint(stree
     assert r.run(sequence, str(tmp_path / "map"), resume=True)["complete"]
 
 
+def test_a_folder_read_on_demand_gives_the_map_of_the_frames_in_memory(street, tmp_path):
+    sequence, _ = street
+    folder = str(tmp_path / "kitti")
+    urbanmvs.write_kitti_odometry(sequence, folder)
+    r = urbanmvs.Reconstructor(SMALL)
+    recording = r.open(folder)
+    assert recording.reads_on_demand and len(recording) == 6 and recording.source == folder
+    assert r.run(recording, str(tmp_path / "on_demand"))["complete"]
+    assert r.run(r.load(folder), str(tmp_path / "in_memory"))["complete"]
+    assert points_of(str(tmp_path / "on_demand")) == points_of(str(tmp_path / "in_memory"))
+    with pytest.raises(urbanmvs.InputError, match="missing"):
+        r.open(str(tmp_path / "missing"))
+
+
 def test_the_effective_options_read_back(tmp_path):
     r = urbanmvs.Reconstructor({"patch_match": {"num_scales": 2}}, seeds="lidar", backend="cpu")
     text = r.config
