@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -237,6 +238,28 @@ TEST(ReconstructorTest, AFolderReadOnDemandGivesTheMapOfTheFramesInMemory) {
   ReconstructOptions tracked = SmallRun();
   tracked.seeds = sensors::CreateSeedProvider("tracked_keypoints", io::Config());
   EXPECT_EQ(Reconstructor(tracked).Open(StreetFolder()).frames, nullptr);
+}
+
+// Frames that count how often their images are read.
+class CountingFrames : public SequenceFrameSource {
+ public:
+  using SequenceFrameSource::SequenceFrameSource;
+  Frame Load(int i) const override {
+    ++loads;
+    return SequenceFrameSource::Load(i);
+  }
+  mutable std::atomic<int> loads{0};
+};
+
+// PatchMatch and fusion both load each frame; the run reads its image once.
+TEST(ReconstructorTest, ARecordingReadsEachImageOnce) {
+  auto frames = std::make_shared<CountingFrames>(Street());
+  Recording recording;
+  recording.frames = frames;
+  recording.sensors = Street();
+  const std::string dir = testing::TempDir("reconstructor_reads_once");
+  EXPECT_TRUE(Reconstructor(SmallRun()).Run(recording, dir, "street").complete);
+  EXPECT_EQ(frames->loads, Street().size());
 }
 
 // An image that turns bad during a run stops it with an error naming the file.

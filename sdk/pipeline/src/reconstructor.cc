@@ -158,11 +158,11 @@ ReconstructReport Reconstructor::RunOn(const FrameSource& frames, const Sequence
   }
   // PatchMatch loads each frame once and fusion again for its colours a few frames later: the
   // cache holds the frames in between (PatchMatch's window of sources, its streams, the map queue),
-  // so that each image is read once.
+  // and their stereo partners, so that each image is read once.
   const SubFrameSource part_frames(frames, first, n);
-  const CachedFrameSource cached(part_frames, 2 * options_.patch_match.max_source_offset +
-                                                  options_.patch_match.gpu_streams + kQueuedFrames +
-                                                  2);
+  const int window = 2 * options_.patch_match.max_source_offset + options_.patch_match.gpu_streams +
+                     kQueuedFrames + 2;
+  const CachedFrameSource cached(part_frames, frames.HasRight() ? 2 * window : window);
   // The seeds index the frames of the part from 0, as PatchMatch does.
   const Sequence sub = first > 0 ? SubSequence(sequence, first, n) : Sequence();
   const Sequence& part = first > 0 ? sub : sequence;
