@@ -378,11 +378,14 @@ void TileMap::Insert(const PointCloud& cloud) {
   // The points of each tile (a frame touches a few), tiles in ascending order, points in input
   // order.
   std::vector<TileId> ids;
+  std::map<TileId, uint32_t> index_of;
   std::vector<uint32_t> tile_of(n);
   for (size_t i = 0, last = 0; i < n; ++i) {
-    if (ids.empty() || !(ids[last] == placed[i].tile)) {
-      last = std::find(ids.begin(), ids.end(), placed[i].tile) - ids.begin();
-      if (last == ids.size()) ids.push_back(placed[i].tile);
+    if (ids.empty() || !(ids[last] == placed[i].tile)) {  // neighbouring points share tiles
+      const auto [it, added] =
+          index_of.try_emplace(placed[i].tile, static_cast<uint32_t>(ids.size()));
+      if (added) ids.push_back(placed[i].tile);
+      last = it->second;
     }
     tile_of[i] = static_cast<uint32_t>(last);
   }
