@@ -132,7 +132,7 @@ void BindPipeline(py::module_& m) {
             return r.Open(path);
           },
           py::arg("path"),
-          "The dataset read on demand: the memory of a run does not grow with the drive.")
+          "The dataset read on demand: the images a run holds do not grow with the drive.")
       .def(
           "run",
           [](pipeline::Reconstructor& r, const Sequence& sequence, const std::string& map_dir,

@@ -68,7 +68,7 @@ struct ReconstructReport {
 
 // A dataset as a run reads it. With `frames` set, each image is read when PatchMatch loads its
 // frame (io::DatasetFrameSource) and `sensors` holds every frame's camera and pose without its
-// image, with the scans where the seed provider reads them: the memory does not grow with the
+// image, with the scans where the seed provider reads them: the images held do not grow with the
 // length of the drive. With `frames` null, `sensors` holds the images too (a seed provider that
 // reads them all up front, SeedProvider::NeedsImages, or frames made in memory).
 struct Recording {
