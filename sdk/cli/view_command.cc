@@ -107,7 +107,7 @@ std::shared_ptr<const FrameSource> FramesOfRun(const fs::path& map) {
       io::DatasetOptions options;
       const fs::path config = map / "config.yaml";
       if (fs::exists(config)) io::Config::Load(config.string()).Read("dataset", &options);
-      options.load_right = options.load_scans = false;  // the page shows the frames' images
+      options.load_right = false;  // the page shows the frames' own images
       frames = std::make_shared<io::DatasetFrameSource>(dataset, options);
     }
     const int got = frames->size();

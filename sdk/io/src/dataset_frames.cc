@@ -22,7 +22,7 @@ std::string ImageDir(const std::string& path, DatasetFormat format, int camera) 
 DatasetFrameSource::DatasetFrameSource(std::string path, const DatasetOptions& options)
     : path_(std::move(path)), options_(options) {
   DatasetOptions o = options_;
-  o.load_images = false;
+  o.load_images = o.load_scans = false;
   o.mask_dir.clear();  // read with each image
   info_ = ReadDataset(path_, o);
   if (info_.frames.empty()) throw InputError(path_, "no frames in the requested range");

@@ -397,17 +397,16 @@ void TileMap::Insert(const PointCloud& cloud) {
   // Per tile (in ascending order) and per shard, the points in input order.
   constexpr int kShards = internal::VoxelTable::kShards;
   std::vector<size_t> offset(ids.size() * kShards + 1, 0);
-  std::vector<uint8_t> shard_of(n);
+  std::vector<uint32_t> bucket(n);  // tile position * kShards + shard
   for (size_t i = 0; i < n; ++i) {
-    shard_of[i] = static_cast<uint8_t>(internal::VoxelTable::ShardOf(placed[i].key));
-    ++offset[position[tile_of[i]] * kShards + shard_of[i] + 1];
+    bucket[i] = position[tile_of[i]] * kShards + internal::VoxelTable::ShardOf(placed[i].key);
+    ++offset[bucket[i] + 1];
   }
   for (size_t b = 1; b < offset.size(); ++b) offset[b] += offset[b - 1];
   std::vector<uint32_t> order(n);
   {
     std::vector<size_t> next(offset.begin(), offset.end() - 1);
-    for (size_t i = 0; i < n; ++i)
-      order[next[position[tile_of[i]] * kShards + shard_of[i]]++] = static_cast<uint32_t>(i);
+    for (size_t i = 0; i < n; ++i) order[next[bucket[i]]++] = static_cast<uint32_t>(i);
   }
   const bool has_normals = cloud.HasNormals(), has_colors = cloud.HasColors();
   const Eigen::Matrix3d R = s.frame.T_map_world.linear();

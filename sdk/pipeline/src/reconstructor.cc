@@ -84,7 +84,7 @@ Recording Reconstructor::Open(const std::string& path) const {
     return recording;
   }
   auto frames = std::make_shared<io::DatasetFrameSource>(path, o);
-  if (o.load_scans) {
+  if (o.load_scans) {  // the frame source reads no scans: read them once, for the seeds
     io::DatasetOptions scans = o;
     scans.load_images = scans.load_right = false;
     recording.sensors = io::ReadDataset(path, scans);

@@ -1,5 +1,5 @@
-// A dataset read on demand: cameras, poses and timestamps (and the LiDAR scans, when asked) are
-// read once, as io::ReadDataset reads them without images; each image, its mask and its stereo
+// A dataset read on demand: cameras, poses and timestamps are read once, as io::ReadDataset reads
+// them without images or scans; each image, its mask and its stereo
 // partner are read when a stage loads the frame. A drive of any length then needs the memory of the
 // frames in use, not of the whole recording.
 //
@@ -16,12 +16,12 @@ namespace urbanmvs::io {
 
 class DatasetFrameSource : public FrameSource {
  public:
-  // Reads the frames' cameras and poses (and the scans if options.load_scans; options.load_images
-  // is ignored). Throws what ReadDataset throws (InputError naming the file), and InputError(path,
-  // ...) when the range holds no frame.
+  // Reads the frames' cameras and poses (options.load_images and load_scans are ignored: a frame
+  // source gives images). Throws what ReadDataset throws (InputError naming the file), and
+  // InputError(path, ...) when the range holds no frame.
   DatasetFrameSource(std::string path, const DatasetOptions& options);
 
-  // Every frame (and stereo partner, with options.load_right) without its image, and the scans.
+  // Every frame (and stereo partner, with options.load_right) without its image.
   const Sequence& info() const { return info_; }
 
   int size() const override { return info_.size(); }
